@@ -1,0 +1,56 @@
+#pragma once
+// The state of a set of particles as six float columns: x, y, z, vx, vy, vz. Columns 0-2
+// are the position half of the second-order state, 3-5 the velocity half. Capacity is set
+// once; size() may shrink and grow within it without allocating, so one workspace serves
+// every chunk of a pool.
+#include <array>
+#include <cstddef>
+
+#include "core/aligned_buffer.hpp"
+#include "core/ode_system.hpp"
+
+namespace plume {
+
+template <class Scalar>
+class ColumnState {
+ public:
+  static constexpr std::size_t kColumns = 6;
+
+  ColumnState() = default;
+  explicit ColumnState(std::size_t particles) { resize(particles); }
+
+  // Sets the particle count; allocates only when it exceeds the capacity.
+  void resize(std::size_t particles) {
+    if (particles > capacity_) {
+      stride_ = AlignedBuffer<Scalar>::round_up(particles * sizeof(Scalar)) / sizeof(Scalar);
+      storage_.reset(stride_ * kColumns);
+      capacity_ = particles;
+    }
+    size_ = particles;
+  }
+
+  [[nodiscard]] std::size_t size() const noexcept { return size_; }
+  [[nodiscard]] std::size_t capacity() const noexcept { return capacity_; }
+  [[nodiscard]] std::size_t dimension() const noexcept { return size_ * kColumns; }
+  [[nodiscard]] Scalar* column(std::size_t c) noexcept { return storage_.data() + c * stride_; }
+  [[nodiscard]] const Scalar* column(std::size_t c) const noexcept {
+    return storage_.data() + c * stride_;
+  }
+
+  // The columns [first, last) that a Part covers.
+  static constexpr std::array<std::size_t, 2> columns_of(Part p) {
+    switch (p) {
+      case Part::position: return {0, 3};
+      case Part::velocity: return {3, 6};
+      default: return {0, 6};
+    }
+  }
+
+ private:
+  AlignedBuffer<Scalar> storage_;
+  std::size_t stride_ = 0;
+  std::size_t capacity_ = 0;
+  std::size_t size_ = 0;
+};
+
+}  // namespace plume

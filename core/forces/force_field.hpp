@@ -1,0 +1,21 @@
+#pragma once
+// The per-particle forces: each depends only on one particle's own state (and time), so a
+// chunk of particles can evaluate all of them in cache without seeing any other chunk.
+// Dispatch happens once per block, never per particle: the inner loops are the kernels'.
+#include <variant>
+
+#include "core/forces/attractor.hpp"
+#include "core/forces/drag.hpp"
+#include "core/forces/gravity.hpp"
+#include "core/forces/vortex.hpp"
+#include "core/forces/wind.hpp"
+
+namespace plume {
+
+using ForceField = std::variant<Gravity, Drag, Wind, Vortex, Attractor>;
+
+inline void accumulate(const ForceField& force, ParticleBlock& block, double t) {
+  std::visit([&](const auto& f) { f.accumulate(block, t); }, force);
+}
+
+}  // namespace plume

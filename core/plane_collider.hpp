@@ -1,0 +1,51 @@
+#pragma once
+// Point-plane collisions as a post-step projection, after the lecture.
+//
+// A plane is a point P and a unit normal N; the solid is the half-space behind it. With
+// d = (X - P) . N the signed distance and V_N = (N . V) N, V_T = V - V_N:
+//   - detection: d < eps and N . V < 0 (near or behind the plane, and heading in);
+//   - response: V' = V_T' - k_r V_N, where friction takes at most mu times the normal
+//     impulse (1 + k_r)|N . V| off the tangential speed (Coulomb);
+//   - a particle that began the step in contact (d0 < eps) without approaching the plane
+//     (N . V0 >= 0, as after an earlier contact) and ends it heading in is in resting
+//     contact: its normal velocity is removed with no bounce, so it neither sinks nor
+//     jitters, whatever the step size;
+//   - any particle found behind the plane is put back on it. Detection looks at where the
+//     step ended, so a step that crossed the plane at any speed is caught: no tunnelling.
+// Particles that start the step behind the plane (d0 < -eps) are inside the solid and are
+// left alone: a plane is one-sided.
+#include <cstddef>
+
+#include "core/vec3.hpp"
+
+namespace plume {
+
+struct Plane {
+  Vec3f point{0.0f, 0.0f, 0.0f};
+  Vec3f normal{0.0f, 1.0f, 0.0f};  // unit length
+  float restitution = 0.5f;        // k_r in [0, 1]
+  float friction = 0.0f;           // Coulomb coefficient mu >= 0
+  float epsilon = 1e-3f;           // contact distance, metres
+};
+
+// Where the particles were when the step began, and where the step left them.
+struct CollisionSpan {
+  std::size_t n = 0;
+  const float* x0 = nullptr;
+  const float* y0 = nullptr;
+  const float* z0 = nullptr;
+  const float* vx0 = nullptr;
+  const float* vy0 = nullptr;
+  const float* vz0 = nullptr;
+  float* x = nullptr;
+  float* y = nullptr;
+  float* z = nullptr;
+  float* vx = nullptr;
+  float* vy = nullptr;
+  float* vz = nullptr;
+};
+
+// Applies one plane to every particle of the span; returns how many it touched.
+std::size_t collide(const Plane& plane, const CollisionSpan& span) noexcept;
+
+}  // namespace plume

@@ -1,0 +1,95 @@
+#pragma once
+// The lecture's particle system as an OdeSystem over a run of particles [begin, end) of a
+// pool: dimension 6n, state (x, v), derivative (v, f/m). The state lives in a ColumnState
+// ("current") loaded from the pool before a step and stored after it, so a solver's many
+// get/set-state copies touch only that working copy.
+//
+// derivative() runs the lecture's three phases, each a loop over blocks run by the
+// Executor: clear the force accumulators; accumulate every force; gather v and f/m into
+// the derivative. Inside a chunk (SerialExecutor) the phases stream a few tens of KiB that
+// stay in cache; over a whole pool (ParallelExecutor) each phase is a tbb::parallel_for,
+// and the barrier between phases is what lets springs read every particle's position.
+#include <algorithm>
+#include <cstddef>
+
+#include "core/column_algebra.hpp"
+#include "core/column_state.hpp"
+#include "core/parallel.hpp"
+#include "core/particle_block.hpp"
+#include "systems/particle_model.hpp"
+
+namespace plume {
+
+// Force accumulation runs every field over a block while it is in L1: 1024 particles are
+// 4 KiB a column, and a block reads 7 columns and writes 3.
+inline constexpr std::size_t kForceGrain = 1024;
+// A spring gather touches a few neighbours per particle: blocks of 256 keep the task count
+// moderate for a 64x64 cloth (16 tasks) and balanced for larger meshes.
+inline constexpr std::size_t kSpringGrain = 256;
+
+// Per-particle scratch the derivative writes: mass (0 when pinned) and force accumulators.
+struct ForceScratch {
+  float* mass = nullptr;
+  float* f[3] = {nullptr, nullptr, nullptr};
+};
+
+template <class Executor>
+class ParticleOde {
+ public:
+  using State = ColumnState<float>;
+  using Algebra = ColumnAlgebra<float, Executor>;
+  static constexpr bool second_order = true;
+
+  ParticleOde(const ParticleModel& model, const float* inverse_mass, State& current,
+              const ForceScratch& scratch, double t)
+      : model_(model), inverse_mass_(inverse_mass), current_(current), scratch_(scratch), t_(t) {}
+
+  [[nodiscard]] std::size_t dimension() const { return current_.dimension(); }
+  [[nodiscard]] double time() const { return t_; }
+  void set_time(double t) { t_ = t; }
+  void get_state(State& x) const { Algebra::copy(x, current_); }
+  void set_state(const State& x) { Algebra::copy(current_, x); }
+
+  void derivative(State& out) {
+    const std::size_t n = current_.size();
+    float* const* f = scratch_.f;
+    // Phase 1: clear the accumulators.
+    Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+      for (float* c : {f[0], f[1], f[2]}) std::fill(c + b, c + e, 0.0f);
+    });
+    // Phase 2: accumulate, field after field on each block while it is in cache.
+    Executor::blocks(n, kForceGrain, [&](std::size_t b, std::size_t e) {
+      ParticleBlock block{e - b,
+                          current_.column(0) + b, current_.column(1) + b, current_.column(2) + b,
+                          current_.column(3) + b, current_.column(4) + b, current_.column(5) + b,
+                          scratch_.mass + b, f[0] + b, f[1] + b, f[2] + b};
+      for (const ForceField& force : model_.forces) accumulate(force, block, t_);
+    });
+    if (!model_.springs.empty()) {
+      const float* const x[3] = {current_.column(0), current_.column(1), current_.column(2)};
+      const float* const v[3] = {current_.column(3), current_.column(4), current_.column(5)};
+      Executor::blocks(n, kSpringGrain, [&](std::size_t b, std::size_t e) {
+        model_.springs.accumulate(b, e, x, v, f);
+      });
+    }
+    // Phase 3: gather dx/dt = v and dv/dt = f/m (a pinned particle has 1/m = 0).
+    Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        const float* v = current_.column(3 + c);
+        std::copy(v + b, v + e, out.column(c) + b);
+        const float* fc = f[c];
+        float* a = out.column(3 + c);
+        for (std::size_t i = b; i < e; ++i) a[i] = fc[i] * inverse_mass_[i];
+      }
+    });
+  }
+
+ private:
+  const ParticleModel& model_;
+  const float* inverse_mass_;
+  State& current_;
+  ForceScratch scratch_;
+  double t_;
+};
+
+}  // namespace plume

@@ -1,0 +1,2 @@
+plume_test_binary(plume_emitters_tests rain_block_test.cpp)
+target_link_libraries(plume_emitters_tests PRIVATE plume::emitters)

@@ -1,0 +1,5 @@
+plume_test_binary(plume_systems_tests
+  particle_system_determinism_test.cpp
+  particle_system_collision_test.cpp
+  particle_system_dynamics_test.cpp)
+target_link_libraries(plume_systems_tests PRIVATE plume::systems plume::emitters)
