@@ -17,7 +17,7 @@ option(PLUME_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(PLUME_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ${PROJECT_IS_TOP_LEVEL})
 
 include(cmake/Dependencies.cmake)
-include(cmake/Warnings.cmake)
+include(cmake/CompilerOptions.cmake)
 
 add_subdirectory(core)
 add_subdirectory(systems)

@@ -2,22 +2,25 @@
 // What a force kernel sees of a run of particles: the state it is evaluated at, their
 // masses, and the accumulators it adds into. Plain arrays, so kernels stay stateless loops
 // (the PositionBasedDynamics habit) that run unchanged on a chunk's scratch or a pool.
+// The columns never overlap; restrict says so, and lets every kernel vectorise without
+// run-time alias checks (a kernel reading six columns and writing three would need more
+// checks than the compiler will emit).
 #include <cstddef>
 
 namespace plume {
 
 struct ParticleBlock {
   std::size_t n = 0;
-  const float* x = nullptr;
-  const float* y = nullptr;
-  const float* z = nullptr;
-  const float* vx = nullptr;
-  const float* vy = nullptr;
-  const float* vz = nullptr;
-  const float* mass = nullptr;  // 0 for pinned particles, so fields move nothing there
-  float* fx = nullptr;
-  float* fy = nullptr;
-  float* fz = nullptr;
+  const float* __restrict x = nullptr;
+  const float* __restrict y = nullptr;
+  const float* __restrict z = nullptr;
+  const float* __restrict vx = nullptr;
+  const float* __restrict vy = nullptr;
+  const float* __restrict vz = nullptr;
+  const float* __restrict mass = nullptr;  // 0 for pinned particles, so fields move nothing there
+  float* __restrict fx = nullptr;
+  float* __restrict fy = nullptr;
+  float* __restrict fz = nullptr;
 };
 
 }  // namespace plume

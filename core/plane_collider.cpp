@@ -4,43 +4,86 @@
 #include <cmath>
 
 namespace plume {
+namespace {
 
-std::size_t collide(const Plane& plane, const CollisionSpan& s) noexcept {
+// The kernels are written branch-free, every case a select between values already computed,
+// so that they vectorise: collisions run on every particle of every step, and most particles
+// are nowhere near a plane. The restrict-qualified parameters say the columns never overlap.
+
+void classify_kernel(const Plane& plane, std::size_t n, const float* __restrict x, const float* __restrict y,
+                     const float* __restrict z, const float* __restrict vx, const float* __restrict vy,
+                     const float* __restrict vz, std::uint32_t* __restrict contact) noexcept {
   const float nx = plane.normal.x(), ny = plane.normal.y(), nz = plane.normal.z();
   const float px = plane.point.x(), py = plane.point.y(), pz = plane.point.z();
   const float eps = plane.epsilon;
-  std::size_t touched = 0;
-  for (std::size_t i = 0; i < s.n; ++i) {
-    const float d0 = (s.x0[i] - px) * nx + (s.y0[i] - py) * ny + (s.z0[i] - pz) * nz;
-    if (d0 < -eps) continue;  // inside the solid from the start
-    const float d = (s.x[i] - px) * nx + (s.y[i] - py) * ny + (s.z[i] - pz) * nz;
-    if (d >= eps) continue;
-    ++touched;
-    if (d < 0.0f) {  // behind the plane: project back onto it
-      s.x[i] -= d * nx;
-      s.y[i] -= d * ny;
-      s.z[i] -= d * nz;
-    }
-    const float vn = s.vx[i] * nx + s.vy[i] * ny + s.vz[i] * nz;
-    if (vn >= 0.0f) continue;  // leaving the plane already
-    float tx = s.vx[i] - vn * nx, ty = s.vy[i] - vn * ny, tz = s.vz[i] - vn * nz;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float d0 = (x[i] - px) * nx + (y[i] - py) * ny + (z[i] - pz) * nz;
+    const float vn0 = vx[i] * nx + vy[i] * ny + vz[i] * nz;
     // Rounding leaves a zeroed normal speed a few ulps off zero on tilted planes.
-    const float vn0 = s.vx0[i] * nx + s.vy0[i] * ny + s.vz0[i] * nz;
-    const bool resting = d0 < eps && vn0 > -1e-6f;
-    const float bounce = resting ? 0.0f : plane.restitution;
-    if (plane.friction > 0.0f) {
+    const std::uint32_t in_front = d0 >= -eps ? kInFront : 0u;
+    const std::uint32_t resting = (d0 < eps) & (vn0 > -1e-6f) ? kResting : 0u;
+    contact[i] = in_front | resting;
+  }
+}
+
+// Frictionless planes get their own instance, without the square root and the division.
+template <bool kFriction>
+unsigned collide_kernel(const Plane& plane, std::size_t n, const std::uint32_t* __restrict contact,
+                        float* __restrict x, float* __restrict y, float* __restrict z, float* __restrict vxs,
+                        float* __restrict vys, float* __restrict vzs) noexcept {
+  const float nx = plane.normal.x(), ny = plane.normal.y(), nz = plane.normal.z();
+  const float px = plane.point.x(), py = plane.point.y(), pz = plane.point.z();
+  const float eps = plane.epsilon;
+  const float restitution = plane.restitution;
+  [[maybe_unused]] const float mu = plane.friction;
+  unsigned touched = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float xi = x[i], yi = y[i], zi = z[i];
+    const float d = (xi - px) * nx + (yi - py) * ny + (zi - pz) * nz;
+    const std::uint32_t c = contact[i];
+    const std::uint32_t near = (c & kInFront) & (d < eps ? 1u : 0u);
+    touched += near;
+    // Behind the plane: project back onto it (stores stay unconditional, or the loop would
+    // need masked stores).
+    const std::uint32_t behind = near & (d < 0.0f ? 1u : 0u);
+    const float on_x = xi - d * nx, on_y = yi - d * ny, on_z = zi - d * nz;
+    x[i] = behind ? on_x : xi;
+    y[i] = behind ? on_y : yi;
+    z[i] = behind ? on_z : zi;
+
+    const float vx = vxs[i], vy = vys[i], vz = vzs[i];
+    const float vn = vx * nx + vy * ny + vz * nz;
+    const float bounce = (c & kResting) != 0 ? 0.0f : restitution;
+    float tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
+    if constexpr (kFriction) {
+      // Coulomb: the tangential speed drops by at most mu times the normal impulse.
       const float tangential = std::sqrt(tx * tx + ty * ty + tz * tz);
       const float impulse = (1.0f + bounce) * -vn;
-      const float keep = tangential > 0.0f ? std::max(0.0f, 1.0f - plane.friction * impulse / tangential) : 0.0f;
+      const float slowed = 1.0f - mu * impulse / std::max(tangential, 1e-30f);
+      const float keep = tangential > mu * impulse ? slowed : 0.0f;
       tx *= keep;
       ty *= keep;
       tz *= keep;
     }
-    s.vx[i] = tx - bounce * vn * nx;
-    s.vy[i] = ty - bounce * vn * ny;
-    s.vz[i] = tz - bounce * vn * nz;
+    // V' = V_T - k_r V_N
+    const float rx = tx - bounce * vn * nx, ry = ty - bounce * vn * ny, rz = tz - bounce * vn * nz;
+    const std::uint32_t respond = near & (vn < 0.0f ? 1u : 0u);
+    vxs[i] = respond ? rx : vx;
+    vys[i] = respond ? ry : vy;
+    vzs[i] = respond ? rz : vz;
   }
   return touched;
+}
+
+}  // namespace
+
+void classify_contacts(const Plane& plane, const ParticleSpan& s, std::uint32_t* contact) noexcept {
+  classify_kernel(plane, s.n, s.x, s.y, s.z, s.vx, s.vy, s.vz, contact);
+}
+
+std::size_t collide(const Plane& plane, const std::uint32_t* contact, const ParticleSpan& s) noexcept {
+  const auto kernel = plane.friction > 0.0f ? collide_kernel<true> : collide_kernel<false>;
+  return kernel(plane, s.n, contact, s.x, s.y, s.z, s.vx, s.vy, s.vz);
 }
 
 }  // namespace plume

@@ -15,7 +15,9 @@
 // Particles that start the step behind the plane (d0 < -eps) are inside the solid and are
 // left alone: a plane is one-sided.
 #include <cstddef>
+#include <cstdint>
 
+#include "core/particle_span.hpp"
 #include "core/vec3.hpp"
 
 namespace plume {
@@ -28,24 +30,18 @@ struct Plane {
   float epsilon = 1e-3f;           // contact distance, metres
 };
 
-// Where the particles were when the step began, and where the step left them.
-struct CollisionSpan {
-  std::size_t n = 0;
-  const float* x0 = nullptr;
-  const float* y0 = nullptr;
-  const float* z0 = nullptr;
-  const float* vx0 = nullptr;
-  const float* vy0 = nullptr;
-  const float* vz0 = nullptr;
-  float* x = nullptr;
-  float* y = nullptr;
-  float* z = nullptr;
-  float* vx = nullptr;
-  float* vy = nullptr;
-  float* vz = nullptr;
+// What collide() needs to know of a particle's state when the step began, per plane.
+enum ContactAtStart : std::uint32_t {
+  kInsideSolid = 0,     // behind the plane by more than eps: one-sided, left alone
+  kInFront = 1u << 0,   // in front of the plane or within eps of it
+  kResting = 1u << 1,   // within eps and not approaching: a resting contact
 };
 
-// Applies one plane to every particle of the span; returns how many it touched.
-std::size_t collide(const Plane& plane, const CollisionSpan& span) noexcept;
+// Classifies particles before the step: contact[i] for span particle i.
+void classify_contacts(const Plane& plane, const ParticleSpan& before, std::uint32_t* contact) noexcept;
+
+// Applies one plane after the step to particles classified before it; returns how many were
+// near or behind the plane.
+std::size_t collide(const Plane& plane, const std::uint32_t* contact, const ParticleSpan& after) noexcept;
 
 }  // namespace plume

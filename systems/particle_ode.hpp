@@ -1,8 +1,8 @@
 #pragma once
-// The lecture's particle system as an OdeSystem over a run of particles [begin, end) of a
-// pool: dimension 6n, state (x, v), derivative (v, f/m). The state lives in a ColumnState
-// ("current") loaded from the pool before a step and stored after it, so a solver's many
-// get/set-state copies touch only that working copy.
+// The lecture's particle system as an OdeSystem over a run of particles of a pool:
+// dimension 6n, state (x, v), derivative (v, f/m). Its current state is the pool's own
+// columns (a ParticleSpan): get_state and set_state copy between them and a solver's work
+// states, so a step reads and writes each particle's state once at each end.
 //
 // derivative() runs the lecture's three phases, each a loop over blocks run by the
 // Executor: clear the force accumulators; accumulate every force; gather v and f/m into
@@ -16,6 +16,7 @@
 #include "core/column_state.hpp"
 #include "core/parallel.hpp"
 #include "core/particle_block.hpp"
+#include "core/particle_span.hpp"
 #include "systems/particle_model.hpp"
 
 namespace plume {
@@ -40,18 +41,26 @@ class ParticleOde {
   using Algebra = ColumnAlgebra<float, Executor>;
   static constexpr bool second_order = true;
 
-  ParticleOde(const ParticleModel& model, const float* inverse_mass, State& current,
+  ParticleOde(const ParticleModel& model, const ParticleSpan& particles, const float* inverse_mass,
               const ForceScratch& scratch, double t)
-      : model_(model), inverse_mass_(inverse_mass), current_(current), scratch_(scratch), t_(t) {}
+      : model_(model), current_(particles), inverse_mass_(inverse_mass), scratch_(scratch), t_(t) {}
 
-  [[nodiscard]] std::size_t dimension() const { return current_.dimension(); }
+  [[nodiscard]] std::size_t dimension() const { return current_.n * State::kColumns; }
   [[nodiscard]] double time() const { return t_; }
   void set_time(double t) { t_ = t; }
-  void get_state(State& x) const { Algebra::copy(x, current_); }
-  void set_state(const State& x) { Algebra::copy(current_, x); }
+  void get_state(State& x) const {
+    Executor::blocks(current_.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t c = 0; c < State::kColumns; ++c) std::copy(current_.column(c) + b, current_.column(c) + e, x.column(c) + b);
+    });
+  }
+  void set_state(const State& x) {
+    Executor::blocks(current_.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t c = 0; c < State::kColumns; ++c) std::copy(x.column(c) + b, x.column(c) + e, current_.column(c) + b);
+    });
+  }
 
   void derivative(State& out) {
-    const std::size_t n = current_.size();
+    const std::size_t n = current_.n;
     float* const* f = scratch_.f;
     // Phase 1: clear the accumulators.
     Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
@@ -60,14 +69,14 @@ class ParticleOde {
     // Phase 2: accumulate, field after field on each block while it is in cache.
     Executor::blocks(n, kForceGrain, [&](std::size_t b, std::size_t e) {
       ParticleBlock block{e - b,
-                          current_.column(0) + b, current_.column(1) + b, current_.column(2) + b,
-                          current_.column(3) + b, current_.column(4) + b, current_.column(5) + b,
+                          current_.x + b, current_.y + b, current_.z + b,
+                          current_.vx + b, current_.vy + b, current_.vz + b,
                           scratch_.mass + b, f[0] + b, f[1] + b, f[2] + b};
       for (const ForceField& force : model_.forces) accumulate(force, block, t_);
     });
     if (!model_.springs.empty()) {
-      const float* const x[3] = {current_.column(0), current_.column(1), current_.column(2)};
-      const float* const v[3] = {current_.column(3), current_.column(4), current_.column(5)};
+      const float* const x[3] = {current_.x, current_.y, current_.z};
+      const float* const v[3] = {current_.vx, current_.vy, current_.vz};
       Executor::blocks(n, kSpringGrain, [&](std::size_t b, std::size_t e) {
         model_.springs.accumulate(b, e, x, v, f);
       });
@@ -86,8 +95,8 @@ class ParticleOde {
 
  private:
   const ParticleModel& model_;
+  ParticleSpan current_;
   const float* inverse_mass_;
-  State& current_;
   ForceScratch scratch_;
   double t_;
 };

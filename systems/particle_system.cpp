@@ -3,6 +3,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "core/parallel.hpp"
 #include "systems/particle_ode.hpp"
@@ -11,15 +12,16 @@ namespace plume {
 
 // Working memory of one advance_range call, sized once and reused every step.
 struct ParticleSystem::Scratch {
-  ColumnState<float> current;
   AlignedBuffer<float> mass, fx, fy, fz;
+  std::vector<AlignedBuffer<std::uint32_t>> contact;  // one column per plane
   SolverWorkspace<ColumnState<float>> workspace;
 
-  void reserve(std::size_t n) {
-    current.resize(n);
+  void reserve(std::size_t n, std::size_t planes) {
     if (mass.capacity() < n) {
       for (auto* buffer : {&mass, &fx, &fy, &fz}) buffer->reset(n);
+      contact.clear();
     }
+    while (contact.size() < planes) contact.emplace_back(mass.capacity());
   }
 };
 
@@ -39,42 +41,36 @@ template <class Executor>
 void ParticleSystem::advance_range(Integrator method, double h, std::size_t begin, std::size_t end,
                                    Scratch& s) {
   const std::size_t n = end - begin;
-  s.reserve(n);
-  s.current.resize(n);
-  const Attribute state_columns[6] = {Attribute::px, Attribute::py, Attribute::pz,
-                                      Attribute::vx, Attribute::vy, Attribute::vz};
+  const std::size_t planes = model_.planes.size();
+  s.reserve(n, planes);
+  const ParticleSpan particles = ParticleSpan{pool_.alive(),
+                                              pool_.column(Attribute::px), pool_.column(Attribute::py),
+                                              pool_.column(Attribute::pz), pool_.column(Attribute::vx),
+                                              pool_.column(Attribute::vy), pool_.column(Attribute::vz)}
+                                     .subspan(begin, n);
   const float* inverse_mass = pool_.column(Attribute::inverse_mass) + begin;
 
-  // Load the state and the masses the fields scale by (0 for pinned particles).
+  // Before the step: the masses the fields scale by (0 for pinned particles), and where each
+  // particle stands against each plane.
   Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
-    for (std::size_t c = 0; c < 6; ++c) {
-      const float* src = pool_.column(state_columns[c]) + begin;
-      std::copy(src + b, src + e, s.current.column(c) + b);
-    }
     for (std::size_t i = b; i < e; ++i) s.mass[i] = inverse_mass[i] > 0.0f ? 1.0f / inverse_mass[i] : 0.0f;
+    for (std::size_t p = 0; p < planes; ++p) {
+      classify_contacts(model_.planes[p], particles.subspan(b, e - b), s.contact[p].data() + b);
+    }
   });
 
-  ParticleOde<Executor> ode(model_, inverse_mass, s.current,
+  ParticleOde<Executor> ode(model_, particles, inverse_mass,
                             ForceScratch{s.mass.data(), {s.fx.data(), s.fy.data(), s.fz.data()}}, time_);
   plume::step(method, ode, h, s.workspace);
 
-  // Collide against where the step began (still in the pool), then store.
-  Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
-    const CollisionSpan span{e - b,
-                             pool_.column(Attribute::px) + begin + b,
-                             pool_.column(Attribute::py) + begin + b,
-                             pool_.column(Attribute::pz) + begin + b,
-                             pool_.column(Attribute::vx) + begin + b,
-                             pool_.column(Attribute::vy) + begin + b,
-                             pool_.column(Attribute::vz) + begin + b,
-                             s.current.column(0) + b, s.current.column(1) + b, s.current.column(2) + b,
-                             s.current.column(3) + b, s.current.column(4) + b, s.current.column(5) + b};
-    for (const Plane& plane : model_.planes) collide(plane, span);
-    for (std::size_t c = 0; c < 6; ++c) {
-      const float* src = s.current.column(c);
-      std::copy(src + b, src + e, pool_.column(state_columns[c]) + begin + b);
-    }
-  });
+  // After the step: the lecture's post-step collision projection.
+  if (planes != 0) {
+    Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t p = 0; p < planes; ++p) {
+        collide(model_.planes[p], s.contact[p].data() + b, particles.subspan(b, e - b));
+      }
+    });
+  }
 }
 
 void ParticleSystem::step(Integrator method, double h) {

@@ -1,12 +1,12 @@
 # One GoogleTest binary per source folder, each test registered with CTest.
 include(GoogleTest)
 
-add_library(plume_test_main STATIC test_main.cpp)
-target_link_libraries(plume_test_main PUBLIC GTest::gtest plume::options)
-
+# Floating-point traps stay off: Plume is built with -fno-trapping-math, so vectorised
+# loops may compute discarded lanes (a padded 1/0) that a trap would report falsely.
+# Tests check finiteness where it matters instead.
 function(plume_test_binary name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE plume_test_main)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main plume::options)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 endfunction()
 

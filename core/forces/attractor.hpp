@@ -14,12 +14,14 @@ struct Attractor {
   float strength = 1.0f;
   float softening = 0.1f;
 
-  void accumulate(ParticleBlock& b, double /*t*/) const {
-    const float eps2 = softening * softening;
+  void accumulate(ParticleBlock b, double /*t*/) const {
+    // Locals: the stores below could alias members, never locals.
+    const float eps2 = softening * softening, s = strength;
+    const float cx = centre.x(), cy = centre.y(), cz = centre.z();
     for (std::size_t i = 0; i < b.n; ++i) {
-      const float dx = centre.x() - b.x[i], dy = centre.y() - b.y[i], dz = centre.z() - b.z[i];
+      const float dx = cx - b.x[i], dy = cy - b.y[i], dz = cz - b.z[i];
       const float r2 = dx * dx + dy * dy + dz * dz + eps2;
-      const float scale = b.mass[i] * strength / (r2 * std::sqrt(r2));
+      const float scale = b.mass[i] * s / (r2 * std::sqrt(r2));
       b.fx[i] += scale * dx;
       b.fy[i] += scale * dy;
       b.fz[i] += scale * dz;

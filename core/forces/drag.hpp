@@ -7,11 +7,12 @@ namespace plume {
 struct Drag {
   float k = 0.1f;
 
-  void accumulate(ParticleBlock& b, double /*t*/) const {
+  void accumulate(ParticleBlock b, double /*t*/) const {
+    const float c = k;  // a local: the stores below could alias a member, not a local
     for (std::size_t i = 0; i < b.n; ++i) {
-      b.fx[i] -= k * b.vx[i];
-      b.fy[i] -= k * b.vy[i];
-      b.fz[i] -= k * b.vz[i];
+      b.fx[i] -= c * b.vx[i];
+      b.fy[i] -= c * b.vy[i];
+      b.fz[i] -= c * b.vz[i];
     }
   }
 };

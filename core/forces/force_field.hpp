@@ -2,6 +2,8 @@
 // The per-particle forces: each depends only on one particle's own state (and time), so a
 // chunk of particles can evaluate all of them in cache without seeing any other chunk.
 // Dispatch happens once per block, never per particle: the inner loops are the kernels'.
+// Kernels take the block by value: pointers held in a local copy cannot be changed by the
+// kernel's own stores, so together with restrict the loops vectorise.
 #include <variant>
 
 #include "core/forces/attractor.hpp"
@@ -14,7 +16,7 @@ namespace plume {
 
 using ForceField = std::variant<Gravity, Drag, Wind, Vortex, Attractor>;
 
-inline void accumulate(const ForceField& force, ParticleBlock& block, double t) {
+inline void accumulate(const ForceField& force, const ParticleBlock& block, double t) {
   std::visit([&](const auto& f) { f.accumulate(block, t); }, force);
 }
 

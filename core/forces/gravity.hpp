@@ -8,11 +8,12 @@ namespace plume {
 struct Gravity {
   Vec3f g{0.0f, -9.81f, 0.0f};
 
-  void accumulate(ParticleBlock& b, double /*t*/) const {
+  void accumulate(ParticleBlock b, double /*t*/) const {
+    const float gx = g.x(), gy = g.y(), gz = g.z();  // locals: stores could alias members
     for (std::size_t i = 0; i < b.n; ++i) {
-      b.fx[i] += b.mass[i] * g.x();
-      b.fy[i] += b.mass[i] * g.y();
-      b.fz[i] += b.mass[i] * g.z();
+      b.fx[i] += b.mass[i] * gx;
+      b.fy[i] += b.mass[i] * gy;
+      b.fz[i] += b.mass[i] * gz;
     }
   }
 };

@@ -14,16 +14,18 @@ struct Vortex {
   float strength = 1.0f;
   float core_radius = 0.5f;
 
-  void accumulate(ParticleBlock& b, double /*t*/) const {
+  void accumulate(ParticleBlock b, double /*t*/) const {
+    // Locals: the stores below could alias members, never locals.
     const float ax = axis.x(), ay = axis.y(), az = axis.z();
-    const float rc2 = core_radius * core_radius;
+    const float cx = centre.x(), cy = centre.y(), cz = centre.z();
+    const float rc2 = core_radius * core_radius, s = strength;
     for (std::size_t i = 0; i < b.n; ++i) {
-      float rx = b.x[i] - centre.x(), ry = b.y[i] - centre.y(), rz = b.z[i] - centre.z();
+      float rx = b.x[i] - cx, ry = b.y[i] - cy, rz = b.z[i] - cz;
       const float along = rx * ax + ry * ay + rz * az;
       rx -= along * ax;
       ry -= along * ay;
       rz -= along * az;
-      const float scale = b.mass[i] * strength / (rx * rx + ry * ry + rz * rz + rc2);
+      const float scale = b.mass[i] * s / (rx * rx + ry * ry + rz * rz + rc2);
       b.fx[i] += scale * (ay * rz - az * ry);
       b.fy[i] += scale * (az * rx - ax * rz);
       b.fz[i] += scale * (ax * ry - ay * rx);

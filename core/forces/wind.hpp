@@ -20,12 +20,13 @@ struct Wind {
     return velocity * static_cast<float>(pulse);
   }
 
-  void accumulate(ParticleBlock& b, double t) const {
+  void accumulate(ParticleBlock b, double t) const {
     const Vec3f w = air_velocity(t);
+    const float c = coefficient, wx = w.x(), wy = w.y(), wz = w.z();  // locals: stores could alias members
     for (std::size_t i = 0; i < b.n; ++i) {
-      b.fx[i] += coefficient * (w.x() - b.vx[i]);
-      b.fy[i] += coefficient * (w.y() - b.vy[i]);
-      b.fz[i] += coefficient * (w.z() - b.vz[i]);
+      b.fx[i] += c * (wx - b.vx[i]);
+      b.fy[i] += c * (wy - b.vy[i]);
+      b.fz[i] += c * (wz - b.vz[i]);
     }
   }
 };

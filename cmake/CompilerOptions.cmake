@@ -5,7 +5,12 @@ target_compile_options(plume_options INTERFACE
   -Wall -Wextra -pedantic
   # Keep a*b+c as two rounded operations everywhere, so results do not change with the
   # compiler's choice to fuse them: part of Plume's bit-identical-state promise.
-  -ffp-contract=off)
+  -ffp-contract=off
+  # Plume never reads floating-point exception flags or errno after maths calls. Saying so
+  # lets the compiler evaluate both sides of a select and use the sqrt instruction, which is
+  # what vectorises the branch-free kernels (collisions, fields). Unlike -ffast-math this
+  # changes no result: every operation is still IEEE-rounded and in source order.
+  -fno-trapping-math -fno-math-errno)
 target_include_directories(plume_options INTERFACE ${PROJECT_SOURCE_DIR})
 
 if(PLUME_SANITIZE_ADDRESS AND PLUME_SANITIZE_THREAD)

@@ -1,0 +1,5 @@
+add_executable(plume_bench
+  main.cpp
+  w1_rain_bench.cpp)
+target_link_libraries(plume_bench PRIVATE plume::emitters benchmark::benchmark)
+set_target_properties(plume_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
