@@ -1,0 +1,25 @@
+add_library(plume_effects
+  closest_match.cpp
+  effect_description.cpp
+  json_document.cpp
+  json_reader.cpp
+  particle_budget.cpp
+  particles_effect.cpp
+  physics_parsers.cpp
+  scene.cpp
+  world.cpp)
+add_library(plume::effects ALIAS plume_effects)
+target_link_libraries(plume_effects PUBLIC plume::emitters nlohmann_json::nlohmann_json)
+
+# The plume program, built at the top of the build tree (build/plume) where scripts and
+# the end-to-end tests expect it.
+add_executable(plume
+  cli/main.cpp
+  cli/arguments.cpp
+  cli/atomic_output_file.cpp
+  cli/csv_dump.cpp
+  cli/simulate_command.cpp
+  cli/usage.cpp)
+target_link_libraries(plume PRIVATE plume::effects)
+target_compile_definitions(plume PRIVATE PLUME_VERSION="${PROJECT_VERSION}")
+set_target_properties(plume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

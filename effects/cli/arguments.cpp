@@ -1,0 +1,146 @@
+#include "effects/cli/arguments.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "effects/cli/usage_error.hpp"
+#include "effects/closest_match.hpp"
+#include "effects/world_options.hpp"
+
+namespace plume::cli {
+namespace {
+
+std::string quoted(std::string_view text) { return "\"" + std::string(text) + "\""; }
+
+// " (did you mean "x"?)" when `word` looks like a misspelt candidate.
+template <std::size_t N>
+std::string suggestion(std::string_view word, const std::array<std::string_view, N>& candidates) {
+  const auto match = closest_match(word, candidates);
+  return match ? " (did you mean " + quoted(*match) + "?)" : "";
+}
+
+// The whole of `text` as an unsigned integer.
+std::optional<std::uint64_t> to_unsigned(std::string_view text) {
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
+  return value;
+}
+
+std::uint64_t unsigned_value(std::string_view option, std::string_view text) {
+  const auto value = to_unsigned(text);
+  if (!value) throw UsageError(std::string(option) + ": expected a non-negative integer, got " + quoted(text));
+  return *value;
+}
+
+std::uint64_t positive_value(std::string_view option, std::string_view text) {
+  const auto value = to_unsigned(text);
+  if (!value || *value == 0) throw UsageError(std::string(option) + ": expected a positive integer, got " + quoted(text));
+  return *value;
+}
+
+int threads_value(std::string_view option, std::string_view text) {
+  const auto value = to_unsigned(text);
+  if (!value || *value > static_cast<std::uint64_t>(kMaxThreads)) {
+    throw UsageError(std::string(option) + ": expected a thread count from 0 (all cores) to " +
+                     std::to_string(kMaxThreads) + ", got " + quoted(text));
+  }
+  return static_cast<int>(*value);
+}
+
+double seconds_value(std::string_view option, std::string_view text) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  // from_chars reads "inf" and "nan" too: neither is a step size.
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || !(value > 0.0)) {
+    throw UsageError(std::string(option) + ": expected a positive number of seconds, got " + quoted(text));
+  }
+  return value;
+}
+
+Integrator integrator_value(std::string_view /*option*/, std::string_view text) {
+  const auto method = parse_integrator(text);
+  if (!method) throw UsageError("unknown integrator " + quoted(text) + " (valid: " + integrator_names() + ")");
+  return *method;
+}
+
+struct Option {
+  std::string_view name;
+  bool takes_value;
+  void (*apply)(SimulateOptions& options, std::string_view name, std::string_view value);
+};
+
+constexpr std::array<Option, 7> kSimulateOptions = {{
+    {"--steps", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.steps = unsigned_value(n, v); }},
+    {"--threads", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.threads = threads_value(n, v); }},
+    {"--integrator", true,
+     [](SimulateOptions& o, std::string_view n, std::string_view v) { o.integrator = integrator_value(n, v); }},
+    {"--dt", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.dt = seconds_value(n, v); }},
+    {"--hash", false, [](SimulateOptions& o, std::string_view, std::string_view) { o.hash = true; }},
+    {"--dump", true,
+     [](SimulateOptions& o, std::string_view n, std::string_view v) {
+       if (v.empty()) throw UsageError(std::string(n) + ": expected a file name");
+       o.dump = std::string(v);
+     }},
+    {"--dump-every", true,
+     [](SimulateOptions& o, std::string_view n, std::string_view v) { o.dump_every = positive_value(n, v); }},
+}};
+
+constexpr std::array<std::string_view, kSimulateOptions.size() + 1> option_names() {
+  std::array<std::string_view, kSimulateOptions.size() + 1> names{};
+  for (std::size_t i = 0; i < kSimulateOptions.size(); ++i) names[i] = kSimulateOptions[i].name;
+  names.back() = "--help";
+  return names;
+}
+
+Command parse_simulate(std::span<const std::string_view> args) {
+  SimulateOptions options;
+  bool have_scene = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view arg = args[i];
+    if (arg == "--help" || arg == "-h") return HelpRequest{};
+    if (arg.size() < 2 || arg[0] != '-') {
+      if (have_scene) throw UsageError("simulate takes one scene file, got a second: " + quoted(arg));
+      options.scene = std::string(arg);
+      have_scene = true;
+      continue;
+    }
+    const std::size_t equals = arg.find('=');
+    const std::string_view name = arg.substr(0, equals);
+    const Option* option = nullptr;
+    for (const Option& candidate : kSimulateOptions) {
+      if (candidate.name == name) option = &candidate;
+    }
+    if (option == nullptr) {
+      throw UsageError("unknown option " + quoted(name) + suggestion(name, option_names()) + " (see plume --help)");
+    }
+    std::string_view value;
+    if (equals != std::string_view::npos) {
+      if (!option->takes_value) throw UsageError(std::string(name) + " takes no value");
+      value = arg.substr(equals + 1);
+    } else if (option->takes_value) {
+      if (i + 1 == args.size()) throw UsageError(std::string(name) + " needs a value");
+      value = args[++i];
+    }
+    option->apply(options, name, value);
+  }
+  if (!have_scene) throw UsageError("simulate needs a scene file (see plume --help)");
+  if (options.dump_every && !options.dump) throw UsageError("--dump-every needs --dump FILE.csv");
+  return options;
+}
+
+}  // namespace
+
+Command parse_arguments(std::span<const std::string_view> args) {
+  if (args.empty()) throw UsageError("no command given (see plume --help)");
+  const std::string_view command = args[0];
+  if (command == "help" || command == "--help" || command == "-h") return HelpRequest{};
+  if (command == "--version") return VersionRequest{};
+  if (command == "simulate") return parse_simulate(args.subspan(1));
+  constexpr std::array<std::string_view, 4> kCommands = {"simulate", "help", "--help", "--version"};
+  throw UsageError("unknown command " + quoted(command) + suggestion(command, kCommands) + " (see plume --help)");
+}
+
+}  // namespace plume::cli

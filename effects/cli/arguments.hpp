@@ -1,0 +1,36 @@
+#pragma once
+// The plume command line, parsed into the command it asks for. Options take their value
+// as the next argument or after '=' (--steps 100, --steps=100) and may come before or
+// after the scene file. Anything malformed throws UsageError.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "core/integrator.hpp"
+
+namespace plume::cli {
+
+struct HelpRequest {};
+struct VersionRequest {};
+
+// plume simulate SCENE [options]; each option given overrides the scene.
+struct SimulateOptions {
+  std::string scene;
+  std::optional<std::uint64_t> steps;
+  std::optional<int> threads;
+  std::optional<Integrator> integrator;
+  std::optional<double> dt;
+  bool hash = false;
+  std::optional<std::string> dump;        // CSV file
+  std::optional<std::uint64_t> dump_every;  // with dump: every K steps, and the last
+};
+
+using Command = std::variant<HelpRequest, VersionRequest, SimulateOptions>;
+
+// `args` are the program's arguments after its name.
+Command parse_arguments(std::span<const std::string_view> args);
+
+}  // namespace plume::cli

@@ -1,0 +1,63 @@
+#include "effects/cli/csv_dump.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <numeric>
+
+namespace plume::cli {
+namespace {
+
+// Rows are gathered in memory and written in blocks of about this many bytes.
+constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
+
+template <class Number>
+void append(std::string& out, Number value) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  out.append(text, result.ptr);
+}
+
+}  // namespace
+
+CsvDump::CsvDump(std::FILE* stream) : stream_(stream) {
+  buffer_ = "step,time,effect,id,x,y,z,vx,vy,vz\n";
+  flush();
+}
+
+void CsvDump::write_state(const World& world) {
+  std::string prefix;
+  append(prefix, world.steps_taken());
+  prefix += ',';
+  append(prefix, world.time());
+  prefix += ',';
+  const Attribute columns[6] = {Attribute::px, Attribute::py, Attribute::pz,
+                                Attribute::vx, Attribute::vy, Attribute::vz};
+  for (const Effect& effect : world.effects()) {
+    const ParticlePool& pool = effect.system.pool();
+    const std::uint64_t* serial = pool.serial();
+    order_.resize(pool.alive());
+    std::iota(order_.begin(), order_.end(), std::size_t{0});
+    std::sort(order_.begin(), order_.end(), [serial](std::size_t a, std::size_t b) { return serial[a] < serial[b]; });
+    for (std::size_t i : order_) {
+      buffer_ += prefix;
+      buffer_ += effect.name;
+      buffer_ += ',';
+      append(buffer_, serial[i]);
+      for (Attribute a : columns) {
+        buffer_ += ',';
+        append(buffer_, pool.column(a)[i]);
+      }
+      buffer_ += '\n';
+      if (buffer_.size() >= kFlushBytes) flush();
+    }
+  }
+  flush();
+}
+
+// Write errors stick to the stream; AtomicOutputFile::commit() reports them.
+void CsvDump::flush() {
+  std::fwrite(buffer_.data(), 1, buffer_.size(), stream_);
+  buffer_.clear();
+}
+
+}  // namespace plume::cli

@@ -1,0 +1,32 @@
+#pragma once
+// Particle state as CSV, one row per live particle:
+//   step,time,effect,id,x,y,z,vx,vy,vz
+// id is the particle's spawn serial and rows of an effect come in serial order, so dumps
+// of the same state compare equal line by line. Numbers are written in the shortest form
+// that reads back to the same bits (std::to_chars).
+#include <cstddef>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "effects/world.hpp"
+
+namespace plume::cli {
+
+class CsvDump {
+ public:
+  // Writes the header line to `stream`.
+  explicit CsvDump(std::FILE* stream);
+
+  // Appends the world's current state.
+  void write_state(const World& world);
+
+ private:
+  void flush();
+
+  std::FILE* stream_;
+  std::string buffer_;
+  std::vector<std::size_t> order_;
+};
+
+}  // namespace plume::cli

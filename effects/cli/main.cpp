@@ -1,0 +1,76 @@
+// The plume program: parses the command line, runs the command, and turns every failure
+// into one line on stderr and an exit status (0 success, 1 runtime failure, 2 bad usage
+// or bad input).
+#include <cstdio>
+#include <exception>
+#include <new>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "effects/cli/arguments.hpp"
+#include "effects/cli/atomic_output_file.hpp"
+#include "effects/cli/simulate_command.hpp"
+#include "effects/cli/usage.hpp"
+#include "effects/cli/usage_error.hpp"
+#include "effects/scene_error.hpp"
+
+namespace {
+
+constexpr int kSuccess = 0;
+constexpr int kRuntimeFailure = 1;
+constexpr int kBadInput = 2;
+
+// "plume: <message>" on one line: control characters from file or option text are
+// shown escaped rather than breaking the line.
+int report(std::string_view message, int status) {
+  std::string line = "plume: ";
+  for (char c : message) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      line += escaped;
+    } else {
+      line += c;
+    }
+  }
+  std::fprintf(stderr, "%s\n", line.c_str());
+  return status;
+}
+
+struct Dispatch {
+  int operator()(const plume::cli::HelpRequest&) const {
+    std::fputs(plume::cli::usage_text().c_str(), stdout);
+    return kSuccess;
+  }
+  int operator()(const plume::cli::VersionRequest&) const {
+    std::fputs(plume::cli::version_text().c_str(), stdout);
+    return kSuccess;
+  }
+  int operator()(const plume::cli::SimulateOptions& options) const {
+    plume::cli::simulate(options, stdout);
+    return kSuccess;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const std::vector<std::string_view> args(argv + 1, argv + argc);
+    const int status = std::visit(Dispatch{}, plume::cli::parse_arguments(args));
+    if (std::fflush(stdout) != 0) return report("cannot write to standard output", kRuntimeFailure);
+    return status;
+  } catch (const plume::cli::UsageError& e) {
+    return report(e.what(), kBadInput);
+  } catch (const plume::SceneError& e) {
+    return report(e.what(), kBadInput);
+  } catch (const plume::cli::OutputError& e) {
+    return report(e.what(), kRuntimeFailure);
+  } catch (const std::bad_alloc&) {
+    return report("out of memory", kRuntimeFailure);
+  } catch (const std::exception& e) {
+    return report(e.what(), kRuntimeFailure);
+  }
+}

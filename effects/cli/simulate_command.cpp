@@ -1,0 +1,79 @@
+#include "effects/cli/simulate_command.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "effects/cli/atomic_output_file.hpp"
+#include "effects/cli/csv_dump.hpp"
+#include "effects/scene.hpp"
+#include "effects/world.hpp"
+
+namespace plume::cli {
+namespace {
+
+void print_summary(std::FILE* out, const SimulateOptions& options, const World& world, double wall_seconds) {
+  std::size_t particles = 0;
+  std::string listing;
+  for (const Effect& effect : world.effects()) {
+    const std::size_t n = effect.system.pool().alive();
+    particles += n;
+    listing += (listing.empty() ? " (" : ", ") + effect.name + ": " + std::to_string(n);
+  }
+  if (!listing.empty()) listing += ")";
+  std::fprintf(out, "scene      %s\n", options.scene.c_str());
+  std::fprintf(out, "effects    %zu%s\n", world.effects().size(), listing.c_str());
+  std::fprintf(out, "particles  %zu\n", particles);
+  std::fprintf(out, "steps      %zu of %.6g s, %s\n", world.steps_taken(), world.dt(),
+               std::string(name(world.integrator())).c_str());
+  std::fprintf(out, "simulated  %.6g s\n", world.time());
+  std::fprintf(out, "wall       %.3f s on %d threads", wall_seconds, world.arena().max_concurrency());
+  if (wall_seconds > 0.0) std::fprintf(out, ", %.0f steps/s", static_cast<double>(world.steps_taken()) / wall_seconds);
+  std::fprintf(out, "\n");
+}
+
+}  // namespace
+
+void simulate(const SimulateOptions& options, std::FILE* out) {
+  Scene scene = load_scene(options.scene);
+  const std::uint64_t steps = options.steps.value_or(scene.steps);
+  if (options.dt) scene.dt = *options.dt;
+  if (options.integrator) scene.integrator = *options.integrator;
+  const WorldOptions world_options{.threads = options.threads.value_or(scene.threads)};
+
+  // Opened before the world is built, so a bad output path fails before any work.
+  std::optional<AtomicOutputFile> dump_file;
+  if (options.dump) dump_file.emplace(*options.dump);
+
+  // The program owns the process, so it lets the arena have every thread asked for, even
+  // beyond the core count (oversubscribed, but as requested and without TBB's warning).
+  const tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism,
+                                         static_cast<std::size_t>(std::max(world_options.threads,
+                                                                           tbb::info::default_concurrency())));
+  World world(std::move(scene), world_options);
+  std::optional<CsvDump> dump;
+  if (dump_file) dump.emplace(dump_file->stream());
+  const std::uint64_t every = options.dump_every.value_or(0);
+  if (dump && every != 0) dump->write_state(world);
+
+  const auto start = std::chrono::steady_clock::now();
+  for (std::uint64_t i = 0; i < steps; ++i) {
+    world.step();
+    if (dump && every != 0 && world.steps_taken() % every == 0) dump->write_state(world);
+  }
+  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+
+  // The final state, unless the last periodic snapshot was it.
+  if (dump && (every == 0 || world.steps_taken() % every != 0)) dump->write_state(world);
+  if (dump_file) dump_file->commit();
+
+  if (options.hash) std::fprintf(out, "state-hash: %s\n", world.state_hash().c_str());
+  if (!options.hash && !options.dump) print_summary(out, options, world, wall.count());
+}
+
+}  // namespace plume::cli

@@ -1,0 +1,41 @@
+#pragma once
+// A scene: the effects to build and the settings to step them with, read from JSON.
+//   {"dt": 0.004166666666666667, "integrator": "symplectic_euler", "seed": 1, "threads": 0,
+//    "steps": 240, "forces": [...], "planes": [...], "effects": [...]}
+// Every key is optional (the defaults are the member initialisers below); unknown keys
+// are rejected at every level, and comments are allowed. Forces and planes given here act
+// on every effect, before the effect's own (physics_parsers.hpp, particles_effect.hpp).
+// Any problem throws a SceneError naming the file and the JSON path.
+#include <cstdint>
+#include <filesystem>
+#include <string_view>
+#include <vector>
+
+#include "core/forces/force_field.hpp"
+#include "core/integrator.hpp"
+#include "core/plane_collider.hpp"
+#include "effects/effect_description.hpp"
+
+namespace plume {
+
+struct Scene {
+  double dt = 1.0 / 240.0;  // seconds per step, finite and > 0
+  Integrator integrator = Integrator::symplectic_euler;
+  std::uint64_t seed = 1;
+  // Threads the plume program runs with unless told otherwise (0: all cores). An embedding
+  // host chooses its own through WorldOptions.
+  int threads = 0;
+  std::uint64_t steps = 240;  // what `plume simulate` runs unless told otherwise
+  std::vector<ForceField> forces;
+  std::vector<Plane> planes;
+  std::vector<EffectDescription> effects;  // names unique
+};
+
+// Reads a scene from JSON text; `source_name` names it in error messages.
+Scene parse_scene(std::string_view text, std::string_view source_name);
+
+// Reads a scene file. An unreadable file throws SceneError
+// `cannot read scene file "x.json": No such file or directory`.
+Scene load_scene(const std::filesystem::path& path);
+
+}  // namespace plume
