@@ -22,6 +22,11 @@ class SpringSet {
   [[nodiscard]] bool empty() const noexcept { return springs_.empty(); }
   [[nodiscard]] std::span<const DampedSpring> springs() const noexcept { return springs_; }
 
+  // The springs touching particle i, each as spring index * 2 + (1 if i is its end b).
+  [[nodiscard]] std::span<const std::uint32_t> incidences(std::size_t i) const noexcept {
+    return {incident_.data() + first_[i], incident_.data() + first_[i + 1]};
+  }
+
   // Adds the spring forces on particles [begin, end). Positions and velocities are indexed
   // by particle; the accumulators too.
   void accumulate(std::size_t begin, std::size_t end, const float* const x[3],

@@ -1,5 +1,7 @@
 plume_test_binary(plume_systems_tests
   particle_system_determinism_test.cpp
   particle_system_collision_test.cpp
-  particle_system_dynamics_test.cpp)
+  particle_system_dynamics_test.cpp
+  spring_mesh_generators_test.cpp
+  spring_implicit_euler_test.cpp)
 target_link_libraries(plume_systems_tests PRIVATE plume::systems plume::emitters)

@@ -1,0 +1,185 @@
+#include "systems/spring_implicit_euler.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/parallel.hpp"
+#include "core/particle_block.hpp"
+
+namespace plume {
+namespace {
+
+using Mat3 = Eigen::Matrix3d;
+
+// A free particle's rows gather a dozen or so springs each: 64 particles a task.
+constexpr std::size_t kAssemblyGrain = 64;
+
+// df_a/dx_a and df_a/dv_a of one spring, seen from its end a (symmetric in a and b).
+struct SpringJacobian {
+  Mat3 dx;
+  Mat3 dv;
+};
+
+SpringJacobian spring_jacobian(const DampedSpring& s, const Vec3& l) {
+  const double length = l.norm();
+  if (!(length > 0.0)) return {Mat3::Zero(), Mat3::Zero()};
+  const Vec3 u = l / length;
+  const Mat3 uu = u * u.transpose();
+  const double transverse = std::max(0.0, 1.0 - s.rest_length / length);
+  return {-s.stiffness * (transverse * (Mat3::Identity() - uu) + uu), -s.damping * uu};
+}
+
+Vec3 at(const ParticleSpan& s, std::size_t i) { return {s.x[i], s.y[i], s.z[i]}; }
+Vec3 velocity_at(const ParticleSpan& s, std::size_t i) { return {s.vx[i], s.vy[i], s.vz[i]}; }
+
+}  // namespace
+
+void SpringImplicitEuler::build_pattern(const SpringSet& springs, const float* inverse_mass, std::size_t n) {
+  pinned_.resize(n);
+  unknown_of_.assign(n, -1);
+  particle_of_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    pinned_[i] = inverse_mass[i] > 0.0f ? 0 : 1;
+    if (!pinned_[i]) {
+      unknown_of_[i] = static_cast<std::int32_t>(particle_of_.size());
+      particle_of_.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  const auto other_end = [&](std::uint32_t code) {
+    const DampedSpring& s = springs.springs()[code / 2];
+    return (code & 1u) ? s.a : s.b;
+  };
+
+  incidence_start_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) incidence_start_[i + 1] = incidence_start_[i] + static_cast<std::uint32_t>(springs.incidences(i).size());
+  block_of_incidence_.assign(incidence_start_[n], -1);
+  diagonal_block_.assign(particle_of_.size(), 0);
+
+  std::vector<Eigen::Triplet<double>> triplets;
+  std::vector<std::int32_t> neighbours;
+  for (std::size_t f = 0; f < particle_of_.size(); ++f) {
+    const std::uint32_t i = particle_of_[f];
+    neighbours.assign(1, static_cast<std::int32_t>(f));
+    for (std::uint32_t code : springs.incidences(i)) {
+      if (unknown_of_[other_end(code)] >= 0) neighbours.push_back(unknown_of_[other_end(code)]);
+    }
+    std::sort(neighbours.begin(), neighbours.end());
+    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+    const auto slot = [&](std::int32_t unknown) {
+      return static_cast<std::int32_t>(std::lower_bound(neighbours.begin(), neighbours.end(), unknown) - neighbours.begin());
+    };
+    diagonal_block_[f] = slot(static_cast<std::int32_t>(f));
+    const auto codes = springs.incidences(i);
+    for (std::size_t k = 0; k < codes.size(); ++k) {
+      const std::int32_t j = unknown_of_[other_end(codes[k])];
+      block_of_incidence_[incidence_start_[i] + k] = j >= 0 ? slot(j) : -1;
+    }
+    for (std::int32_t j : neighbours) {
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) triplets.emplace_back(3 * static_cast<int>(f) + a, 3 * j + b, 0.0);
+      }
+    }
+  }
+  const auto unknowns = static_cast<Eigen::Index>(3 * particle_of_.size());
+  system_.resize(unknowns, unknowns);
+  system_.setFromTriplets(triplets.begin(), triplets.end());
+  system_.makeCompressed();
+  rhs_.setZero(unknowns);
+  dv_.setZero(unknowns);
+  solver_.setMaxIterations(1000);
+  mass_norm_ = 0.0;
+  for (std::uint32_t i : particle_of_) mass_norm_ += 3.0 / (double(inverse_mass[i]) * inverse_mass[i]);
+  mass_norm_ = std::sqrt(mass_norm_);
+}
+
+void SpringImplicitEuler::accumulate_forces(const ParticleModel& model, const ParticleSpan& state, const float* mass,
+                                            double t) {
+  const std::size_t n = state.n;
+  if (f_[0].capacity() < n) {
+    for (auto& c : f_) c.reset(n);
+  }
+  float* f[3] = {f_[0].data(), f_[1].data(), f_[2].data()};
+  parallel_blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+    for (float* c : f) std::fill(c + b, c + e, 0.0f);
+    const ParticleBlock block{e - b, state.x + b, state.y + b, state.z + b, state.vx + b, state.vy + b,
+                              state.vz + b, mass + b, f[0] + b, f[1] + b, f[2] + b};
+    for (const ForceField& force : model.forces) accumulate(force, block, t);
+  });
+  const float* const x[3] = {state.x, state.y, state.z};
+  const float* const v[3] = {state.vx, state.vy, state.vz};
+  parallel_blocks(n, kAssemblyGrain, [&](std::size_t b, std::size_t e) { model.springs.accumulate(b, e, x, v, f); });
+}
+
+void SpringImplicitEuler::step(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass,
+                               const float* mass, double t, double h) {
+  const std::size_t n = state.n;
+  const SpringSet& springs = model.springs;
+  bool repin = pinned_.size() != n;
+  for (std::size_t i = 0; i < n && !repin; ++i) repin = (pinned_[i] != 0) != !(inverse_mass[i] > 0.0f);
+  if (repin) build_pattern(springs, inverse_mass, n);
+
+  accumulate_forces(model, state, mass, t);
+  // Drag and wind, f = -c v + ..., contribute -c I to df/dv.
+  double drag = 0.0;
+  for (const ForceField& force : model.forces) {
+    if (const auto* d = std::get_if<Drag>(&force)) drag += d->k;
+    if (const auto* w = std::get_if<Wind>(&force)) drag += w->coefficient;
+  }
+
+  double* values = system_.valuePtr();
+  const auto* outer = system_.outerIndexPtr();
+  parallel_blocks(particle_of_.size(), kAssemblyGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f) {
+      const std::uint32_t i = particle_of_[f];
+      const auto row = [&](int a) { return values + outer[3 * f + a]; };
+      for (int a = 0; a < 3; ++a) std::fill(row(a), values + outer[3 * f + a + 1], 0.0);
+      const auto add_block = [&](std::int32_t slot, const Mat3& m) {
+        for (int a = 0; a < 3; ++a) {
+          for (int b = 0; b < 3; ++b) row(a)[3 * slot + b] += m(a, b);
+        }
+      };
+      Mat3 diagonal = (mass[i] + h * drag) * Mat3::Identity();
+      Vec3 rhs = h * Vec3(f_[0][i], f_[1][i], f_[2][i]);
+      const Vec3 xi = at(state, i), vi = velocity_at(state, i);
+      const auto codes = springs.incidences(i);
+      for (std::size_t k = 0; k < codes.size(); ++k) {
+        const DampedSpring& s = springs.springs()[codes[k] / 2];
+        const std::uint32_t j = (codes[k] & 1u) ? s.a : s.b;
+        const SpringJacobian jac = spring_jacobian(s, xi - at(state, j));
+        const Mat3 coupling = h * jac.dv + h * h * jac.dx;
+        diagonal -= coupling;
+        if (const std::int32_t slot = block_of_incidence_[incidence_start_[i] + k]; slot >= 0) add_block(slot, coupling);
+        rhs += h * h * (jac.dx * (vi - velocity_at(state, j)));
+      }
+      add_block(diagonal_block_[f], diagonal);
+      rhs_.segment<3>(static_cast<Eigen::Index>(3 * f)) = rhs;
+    }
+  });
+
+  // The residual is a force-like quantity, about M times the velocity error. Solve to a
+  // velocity error of ~1 um/s (far below what float positions resolve per step), or to a
+  // relative 1e-6 when the right-hand side is large; a near-zero right-hand side (a cloth
+  // at rest) then costs a handful of iterations instead of chasing a relative tolerance.
+  const double rhs_norm = rhs_.norm();
+  solver_.setTolerance(std::clamp(rhs_norm > 0.0 ? 1e-6 * mass_norm_ / rhs_norm : 1.0, 1e-6, 0.5));
+  solver_.compute(system_);
+  dv_ = solver_.solveWithGuess(rhs_, dv_);
+  iterations_ = static_cast<int>(solver_.iterations());
+  residual_ = solver_.error();
+
+  parallel_blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      if (const std::int32_t f = unknown_of_[i]; f >= 0) {
+        state.vx[i] += static_cast<float>(dv_[3 * f]);
+        state.vy[i] += static_cast<float>(dv_[3 * f + 1]);
+        state.vz[i] += static_cast<float>(dv_[3 * f + 2]);
+      }
+      const float hf = static_cast<float>(h);
+      state.x[i] += hf * state.vx[i];
+      state.y[i] += hf * state.vy[i];
+      state.z[i] += hf * state.vz[i];
+    }
+  });
+}
+
+}  // namespace plume

@@ -1,0 +1,64 @@
+#pragma once
+// Implicit Euler for spring-mass systems, after Baraff & Witkin, "Large Steps in Cloth
+// Simulation" (SIGGRAPH 1998). One linearised backward-Euler step solves
+//
+//     (M - h df/dv - h^2 df/dx) dv = h (f0 + h df/dx v0),   v1 = v0 + dv,  x1 = x0 + h v1,
+//
+// with the analytic spring Jacobians. For a spring a-b with u = (x_a - x_b)/|l|:
+//
+//     df_a/dx_a = -k_s [ max(0, 1 - r/|l|) (I - u u^T) + u u^T ],   df_a/dv_a = -k_d u u^T,
+//
+// and df_a/dx_b = -df_a/dx_a (likewise for v). Clamping the transverse term of a compressed
+// spring at zero keeps the matrix symmetric positive definite, so conjugate gradient
+// applies. Drag and wind add their -c I to df/dv; other fields are taken explicitly.
+//
+// Pinned particles (inverse mass 0) are filtered out, as the paper's constraint filter does
+// for a fully constrained particle: their dv is zero, so their rows and columns leave the
+// system. The sparsity pattern is built once per pinning; each step fills the values in
+// parallel, one particle's rows per task (each row gathers its own springs: no races), and
+// solves with Eigen's conjugate gradient in double precision.
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/aligned_buffer.hpp"
+#include "core/particle_span.hpp"
+#include "systems/particle_model.hpp"
+
+namespace plume {
+
+class SpringImplicitEuler {
+ public:
+  // Advances `state` (positions and velocities of every particle the springs index) by h.
+  // `mass` holds 1/inverse_mass, 0 where pinned.
+  void step(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass, const float* mass,
+            double t, double h);
+
+  // Conjugate-gradient iterations and relative residual of the last step's solve.
+  [[nodiscard]] int last_iterations() const noexcept { return iterations_; }
+  [[nodiscard]] double last_residual() const noexcept { return residual_; }
+
+ private:
+  void build_pattern(const SpringSet& springs, const float* inverse_mass, std::size_t n);
+  void accumulate_forces(const ParticleModel& model, const ParticleSpan& state, const float* mass, double t);
+
+  using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+  std::vector<std::uint8_t> pinned_;            // the pinning the pattern was built for
+  std::vector<std::int32_t> unknown_of_;        // particle -> free index, -1 if pinned
+  std::vector<std::uint32_t> particle_of_;      // free index -> particle
+  std::vector<std::int32_t> block_of_incidence_;  // per incidence: neighbour block slot, -1 if pinned
+  std::vector<std::uint32_t> incidence_start_;  // particle -> first incidence (as in SpringSet)
+  std::vector<std::int32_t> diagonal_block_;    // free index -> slot of its diagonal block
+  Matrix system_;
+  Eigen::VectorXd rhs_, dv_;
+  Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper> solver_;
+  double mass_norm_ = 0.0;  // sqrt(sum m^2) over the free particles' degrees of freedom
+  AlignedBuffer<float> f_[3];
+  int iterations_ = 0;
+  double residual_ = 0.0;
+};
+
+}  // namespace plume
