@@ -11,6 +11,7 @@ endfunction()
 plume_require(Eigen3 3.4 NO_MODULE)
 plume_require(TBB)
 plume_require(nlohmann_json 3.10)
+plume_require(Boost 1.74 CONFIG)  # header-only: Odeint, the accuracy study's peer
 find_package(Threads REQUIRED)
 
 if(PLUME_BUILD_TESTS)

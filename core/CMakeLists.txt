@@ -1,4 +1,5 @@
 add_library(plume_core
+  butcher_tableau.cpp
   particle_pool.cpp
   plane_collider.cpp
   pool_hash.cpp

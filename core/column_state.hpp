@@ -19,12 +19,18 @@ class ColumnState {
   ColumnState() = default;
   explicit ColumnState(std::size_t particles) { resize(particles); }
 
+  // Capacity comes in whole granules of particles, so a workspace that serves runs of
+  // varying length up to one granule (a pool's chunks, a growing pool's first steps) reaches
+  // its final size on first use instead of reallocating each time a longer run comes.
+  static constexpr std::size_t kGranule = 1024;
+
   // Sets the particle count; allocates only when it exceeds the capacity.
   void resize(std::size_t particles) {
     if (particles > capacity_) {
-      stride_ = AlignedBuffer<Scalar>::round_up(particles * sizeof(Scalar)) / sizeof(Scalar);
+      const std::size_t granules = (particles + kGranule - 1) / kGranule;
+      capacity_ = granules * kGranule;
+      stride_ = AlignedBuffer<Scalar>::round_up(capacity_ * sizeof(Scalar)) / sizeof(Scalar);
       storage_.reset(stride_ * kColumns);
-      capacity_ = particles;
     }
     size_ = particles;
   }

@@ -3,9 +3,14 @@
 // (reference problems, accuracy studies). A second-order state of dimension 2m holds the
 // positions in its first m entries and the velocities in the last m.
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <span>
+#include <utility>
 
+#include "core/max_or_nan.hpp"
 #include "core/ode_system.hpp"
 
 namespace plume {
@@ -19,15 +24,52 @@ struct EigenAlgebra {
   }
   static void copy(State& y, const State& x) { y = x; }
 
-  // y = x + sum_j a_j k_j, evaluated in one pass over the entries.
+  // y = x + sum_j a_j k_j, evaluated in one vectorised pass over the entries as
+  // x + ((a_0 k_0 + a_1 k_1) + ...).
   template <std::size_t M>
   static void combine(State& y, const State& x, const std::array<double, M>& a,
                       const std::array<const State*, M>& k) {
+    [&]<std::size_t... J>(std::index_sequence<J...>) {
+      y = x + (... + (Scalar(a[J]) * *k[J]));
+    }(std::make_index_sequence<M>{});
+  }
+
+  // y = x + h sum_j a_j k_j for a number of terms known only at run time (a row of a
+  // Butcher tableau), as x + h ((a_0 k_0 + a_1 k_1) + ...). Up to kUnrolledTerms terms, as
+  // every preset's rows are, it is one vectorised pass with the count fixed at compile
+  // time; longer rows go entry by entry. Either way y may be x or one of the k.
+  static void combine_n(State& y, const State& x, double h, std::span<const double> a,
+                        std::span<const State* const> k) {
+    if (a.size() >= 1 && a.size() <= kUnrolledTerms) return kUnrolled[a.size() - 1](y, x, h, a, k);
     for (Eigen::Index i = 0; i < x.size(); ++i) {
       Scalar sum = 0;
-      for (std::size_t j = 0; j < M; ++j) sum += Scalar(a[j]) * (*k[j])[i];
-      y[i] = x[i] + sum;
+      for (std::size_t j = 0; j < a.size(); ++j) sum += Scalar(a[j]) * (*k[j])[i];
+      y[i] = x[i] + Scalar(h) * sum;
     }
+  }
+
+  // max_i |v_i| / (atol + rtol |x_i|): v measured against the tolerances at state x. Below 1
+  // it is within them.
+  static double scaled_norm(const State& v, const State& x, double atol, double rtol) {
+    double norm = 0.0;
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      norm = max_or_nan(norm, std::abs(double(v[i])) / (atol + rtol * std::abs(double(x[i]))));
+    }
+    return norm;
+  }
+
+  // The error of an embedded Runge-Kutta pair as a step controller reads it:
+  //   max_i |y_i - z_i| / (atol + rtol max(|x_i|, |y_i|))
+  // with y the step's solution, z the embedded one and x the state the step began from. A
+  // step is accepted when it is at most 1. The max norm (odeint's choice too) is what
+  // ColumnAlgebra can reduce identically on any number of threads.
+  static double error_ratio(const State& y, const State& z, const State& x, double atol, double rtol) {
+    double norm = 0.0;
+    for (Eigen::Index i = 0; i < y.size(); ++i) {
+      const double scale = atol + rtol * std::max(std::abs(double(x[i])), std::abs(double(y[i])));
+      norm = max_or_nan(norm, std::abs(double(y[i]) - double(z[i])) / scale);
+    }
+    return norm;
   }
 
   // y[py] += a k[pk]: one half of a second-order state updated from a half of another.
@@ -39,6 +81,21 @@ struct EigenAlgebra {
   static Scalar max_abs(const State& x) { return x.size() == 0 ? Scalar(0) : x.cwiseAbs().maxCoeff(); }
 
  private:
+  static constexpr std::size_t kUnrolledTerms = 8;
+
+  template <std::size_t M>
+  static void combine_unrolled(State& y, const State& x, double h, std::span<const double> a,
+                               std::span<const State* const> k) {
+    [&]<std::size_t... J>(std::index_sequence<J...>) {
+      y = x + Scalar(h) * (... + (Scalar(a[J]) * *k[J]));
+    }(std::make_index_sequence<M>{});
+  }
+
+  using Combination = void (*)(State&, const State&, double, std::span<const double>, std::span<const State* const>);
+  static constexpr std::array<Combination, kUnrolledTerms> kUnrolled = []<std::size_t... M>(std::index_sequence<M...>) {
+    return std::array<Combination, kUnrolledTerms>{&combine_unrolled<M + 1>...};
+  }(std::make_index_sequence<kUnrolledTerms>{});
+
   template <class V>
   static auto segment(V& v, Part p) {
     const Eigen::Index half = v.size() / 2;

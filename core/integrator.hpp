@@ -5,8 +5,10 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "core/integrators/explicit_euler.hpp"
+#include "core/integrators/implicit_euler.hpp"
 #include "core/integrators/midpoint.hpp"
 #include "core/integrators/runge_kutta4.hpp"
 #include "core/integrators/symplectic_euler.hpp"
@@ -14,11 +16,17 @@
 
 namespace plume {
 
-enum class Integrator { euler, midpoint, rk4, symplectic_euler, verlet };
+enum class Integrator { euler, midpoint, rk4, symplectic_euler, verlet, implicit_euler };
 
+// The integrators that step every system, particle pools included.
 inline constexpr std::array<Integrator, 5> kIntegrators = {
     Integrator::euler, Integrator::midpoint, Integrator::rk4, Integrator::symplectic_euler,
     Integrator::verlet};
+// Every integrator Plume names: those above and implicit Euler, which needs a system whose
+// state is an Eigen vector of doubles (EigenStateSystem), such as the reference problems.
+inline constexpr std::array<Integrator, 6> kAllIntegrators = {
+    Integrator::euler, Integrator::midpoint, Integrator::rk4, Integrator::symplectic_euler,
+    Integrator::verlet, Integrator::implicit_euler};
 
 constexpr std::string_view name(Integrator m) {
   switch (m) {
@@ -27,18 +35,20 @@ constexpr std::string_view name(Integrator m) {
     case Integrator::rk4: return "rk4";
     case Integrator::symplectic_euler: return "symplectic_euler";
     case Integrator::verlet: return "verlet";
+    case Integrator::implicit_euler: return "implicit_euler";
   }
   return "?";
 }
 
 inline std::optional<Integrator> parse_integrator(std::string_view text) {
-  for (Integrator m : kIntegrators) {
+  for (Integrator m : kAllIntegrators) {
     if (name(m) == text) return m;
   }
   return std::nullopt;
 }
 
-// "euler, midpoint, rk4, ...": for error messages that list the valid choices.
+// "euler, midpoint, rk4, ...": the integrators every system takes, for messages that list
+// a particle scene's valid choices.
 inline std::string integrator_names() {
   std::string out;
   for (Integrator m : kIntegrators) {
@@ -52,23 +62,56 @@ constexpr bool needs_second_order(Integrator m) {
   return m == Integrator::symplectic_euler || m == Integrator::verlet;
 }
 
-// Advances `sys` by h with method m. The symplectic methods need a second-order system.
+// Advances `sys` by h with the method M, chosen at compile time. The symplectic methods need
+// a second-order system and implicit Euler an Eigen-vector state; asked of any other, they
+// throw std::invalid_argument.
+template <Integrator M, OdeSystem S>
+void step(S& sys, double h, SolverWorkspace<typename S::State>& w) {
+  if constexpr (M == Integrator::euler) {
+    explicit_euler_step(sys, h, w);
+  } else if constexpr (M == Integrator::midpoint) {
+    midpoint_step(sys, h, w);
+  } else if constexpr (M == Integrator::rk4) {
+    runge_kutta4_step(sys, h, w);
+  } else if constexpr (M == Integrator::symplectic_euler || M == Integrator::verlet) {
+    if constexpr (!SecondOrderSystem<S>) {
+      throw std::invalid_argument(std::string(name(M)) + " needs a second-order system (positions and velocities)");
+    } else if constexpr (M == Integrator::verlet) {
+      velocity_verlet_step(sys, h, w);
+    } else {
+      symplectic_euler_step(sys, h, w);
+    }
+  } else {
+    static_assert(M == Integrator::implicit_euler);
+    if constexpr (EigenStateSystem<S>) {
+      implicit_euler_step(sys, h, w);
+    } else {
+      throw std::invalid_argument(
+          "implicit_euler needs a system whose state is an Eigen vector of doubles (the reference problems "
+          "of plume accuracy); particle pools step with euler, midpoint, rk4, symplectic_euler or verlet");
+    }
+  }
+}
+
+// Calls fn(std::integral_constant<Integrator, m>{}): the method as a compile-time constant,
+// so that a loop inside fn steps with step<M> and does not choose the method again each step.
+template <class Fn>
+void with_integrator(Integrator m, Fn&& fn) {
+  using enum Integrator;
+  switch (m) {
+    case euler: return fn(std::integral_constant<Integrator, euler>{});
+    case midpoint: return fn(std::integral_constant<Integrator, midpoint>{});
+    case rk4: return fn(std::integral_constant<Integrator, rk4>{});
+    case symplectic_euler: return fn(std::integral_constant<Integrator, symplectic_euler>{});
+    case verlet: return fn(std::integral_constant<Integrator, verlet>{});
+    case implicit_euler: return fn(std::integral_constant<Integrator, implicit_euler>{});
+  }
+}
+
+// Advances `sys` by h with method m, as step<M>.
 template <OdeSystem S>
 void step(Integrator m, S& sys, double h, SolverWorkspace<typename S::State>& w) {
-  switch (m) {
-    case Integrator::euler: return explicit_euler_step(sys, h, w);
-    case Integrator::midpoint: return midpoint_step(sys, h, w);
-    case Integrator::rk4: return runge_kutta4_step(sys, h, w);
-    case Integrator::symplectic_euler:
-    case Integrator::verlet:
-      if constexpr (SecondOrderSystem<S>) {
-        if (m == Integrator::verlet) return velocity_verlet_step(sys, h, w);
-        return symplectic_euler_step(sys, h, w);
-      } else {
-        throw std::invalid_argument(std::string(name(m)) +
-                                    " needs a second-order system (positions and velocities)");
-      }
-  }
+  with_integrator(m, [&](auto method) { step<decltype(method)::value>(sys, h, w); });
 }
 
 }  // namespace plume

@@ -21,6 +21,9 @@ struct ParticleBlock {
   float* __restrict fx = nullptr;
   float* __restrict fy = nullptr;
   float* __restrict fz = nullptr;
+  // Seconds each particle has lived, for fields that change with age; null when the pool
+  // keeps no ages.
+  const float* __restrict age = nullptr;
 };
 
 }  // namespace plume

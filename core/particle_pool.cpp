@@ -1,6 +1,7 @@
 #include "core/particle_pool.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 namespace plume {
@@ -71,14 +72,14 @@ void ParticlePool::move_particle(std::size_t from, std::size_t to) noexcept {
 // every marked particle and move the last live one into slot i. The particle moved in is
 // known to be live, so i may advance: the swap-remove bug of skipping a moved-in particle
 // that is itself marked cannot happen, because marked tail particles are dropped first.
+// Marks are 0 or 1, so memchr finds the next hole, skipping runs of survivors at memory speed.
 std::size_t ParticlePool::compact() noexcept {
   std::size_t end = alive_;
   std::size_t i = 0;
   while (i < end) {
-    if (dying_[i] == 0) {
-      ++i;
-      continue;
-    }
+    const void* hole = std::memchr(dying_.data() + i, 1, end - i);
+    if (hole == nullptr) break;
+    i = static_cast<std::size_t>(static_cast<const std::uint8_t*>(hole) - dying_.data());
     do {
       --end;
     } while (end > i && dying_[end] != 0);

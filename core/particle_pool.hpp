@@ -83,6 +83,9 @@ class ParticlePool {
   // Marks particle i (< alive()) for removal at the next compact().
   void kill(std::size_t i) noexcept { dying_[i] = 1; }
   [[nodiscard]] bool is_dying(std::size_t i) const noexcept { return dying_[i] != 0; }
+  // The kill marks, one byte per particle (1: dying, 0: not), for kernels that mark a run
+  // of particles branch-free. Each writes only its own run's bytes, so marking races nothing.
+  [[nodiscard]] std::uint8_t* marks() noexcept { return dying_.data(); }
 
   // Removes every marked particle, keeping each survivor exactly once. Survivors keep their
   // serial; the final order depends only on which particles were marked, never on threads.

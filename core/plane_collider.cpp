@@ -75,15 +75,35 @@ unsigned collide_kernel(const Plane& plane, std::size_t n, const std::uint32_t* 
   return touched;
 }
 
+// Static friction, after the response: a resting contact that friction brought to a
+// standstill (its response is exactly zero, since a resting contact does not bounce) goes
+// back to where the step began instead of keeping the a dt^2 the step moved it.
+void hold_kernel(std::size_t n, const std::uint32_t* __restrict contact, float* __restrict x, float* __restrict y,
+                 float* __restrict z, const float* __restrict vx, const float* __restrict vy,
+                 const float* __restrict vz, const float* __restrict x0, const float* __restrict y0,
+                 const float* __restrict z0) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t still = (vx[i] == 0.0f) & (vy[i] == 0.0f) & (vz[i] == 0.0f) ? 1u : 0u;
+    const std::uint32_t held = still & ((contact[i] & kResting) != 0 ? 1u : 0u);
+    const float sx = x0[i], sy = y0[i], sz = z0[i], xi = x[i], yi = y[i], zi = z[i];
+    x[i] = held ? sx : xi;
+    y[i] = held ? sy : yi;
+    z[i] = held ? sz : zi;
+  }
+}
+
 }  // namespace
 
 void classify_contacts(const Plane& plane, const ParticleSpan& s, std::uint32_t* contact) noexcept {
   classify_kernel(plane, s.n, s.x, s.y, s.z, s.vx, s.vy, s.vz, contact);
 }
 
-std::size_t collide(const Plane& plane, const std::uint32_t* contact, const ParticleSpan& s) noexcept {
-  const auto kernel = plane.friction > 0.0f ? collide_kernel<true> : collide_kernel<false>;
-  return kernel(plane, s.n, contact, s.x, s.y, s.z, s.vx, s.vy, s.vz);
+std::size_t collide(const Plane& plane, const std::uint32_t* contact, const ParticleSpan& s,
+                    StepStart start) noexcept {
+  if (!(plane.friction > 0.0f)) return collide_kernel<false>(plane, s.n, contact, s.x, s.y, s.z, s.vx, s.vy, s.vz);
+  const std::size_t touched = collide_kernel<true>(plane, s.n, contact, s.x, s.y, s.z, s.vx, s.vy, s.vz);
+  if (start.x != nullptr) hold_kernel(s.n, contact, s.x, s.y, s.z, s.vx, s.vy, s.vz, start.x, start.y, start.z);
+  return touched;
 }
 
 }  // namespace plume

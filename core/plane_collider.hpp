@@ -10,6 +10,9 @@
 //     (N . V0 >= 0, as after an earlier contact) and ends it heading in is in resting
 //     contact: its normal velocity is removed with no bounce, so it neither sinks nor
 //     jitters, whatever the step size;
+//   - static friction: a resting contact that friction brings to a standstill goes back to
+//     where the step began, given those positions (StepStart), so a particle held by
+//     friction stays put instead of creeping by the a dt^2 the step moved it;
 //   - any particle found behind the plane is put back on it. Detection looks at where the
 //     step ended, so a step that crossed the plane at any speed is caught: no tunnelling.
 // Particles that start the step behind the plane (d0 < -eps) are inside the solid and are
@@ -40,8 +43,17 @@ enum ContactAtStart : std::uint32_t {
 // Classifies particles before the step: contact[i] for span particle i.
 void classify_contacts(const Plane& plane, const ParticleSpan& before, std::uint32_t* contact) noexcept;
 
+// Where the particles of a span were when the step began, for static friction.
+struct StepStart {
+  const float* x = nullptr;
+  const float* y = nullptr;
+  const float* z = nullptr;
+};
+
 // Applies one plane after the step to particles classified before it; returns how many were
-// near or behind the plane.
-std::size_t collide(const Plane& plane, const std::uint32_t* contact, const ParticleSpan& after) noexcept;
+// near or behind the plane. Without `start` (or on a frictionless plane) there is no static
+// hold: a resting particle slowed to a stop keeps where the step left it.
+std::size_t collide(const Plane& plane, const std::uint32_t* contact, const ParticleSpan& after,
+                    StepStart start = {}) noexcept;
 
 }  // namespace plume

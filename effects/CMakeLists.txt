@@ -1,12 +1,23 @@
 add_library(plume_effects
   closest_match.cpp
+  effect.cpp
+  effect_builder.cpp
   effect_description.cpp
+  emitter_effect.cpp
+  fire_preset.cpp
+  fireworks_preset.cpp
   json_document.cpp
   json_reader.cpp
+  parameter_values.cpp
   particle_budget.cpp
   particles_effect.cpp
   physics_parsers.cpp
+  preset_catalogue.cpp
   scene.cpp
+  smoke_preset.cpp
+  snow_preset.cpp
+  tableau_file.cpp
+  text_file.cpp
   world.cpp)
 add_library(plume::effects ALIAS plume_effects)
 target_link_libraries(plume_effects PUBLIC plume::emitters nlohmann_json::nlohmann_json)
@@ -15,11 +26,17 @@ target_link_libraries(plume_effects PUBLIC plume::emitters nlohmann_json::nlohma
 # the end-to-end tests expect it.
 add_executable(plume
   cli/main.cpp
+  cli/accuracy_arguments.cpp
+  cli/accuracy_command.cpp
+  cli/accuracy_report.cpp
   cli/arguments.cpp
   cli/atomic_output_file.cpp
+  cli/check_command.cpp
   cli/csv_dump.cpp
+  cli/effects_command.cpp
   cli/simulate_command.cpp
-  cli/usage.cpp)
+  cli/usage.cpp
+  cli/work_precision_plot.cpp)
 target_link_libraries(plume PRIVATE plume::effects)
 target_compile_definitions(plume PRIVATE PLUME_VERSION="${PROJECT_VERSION}")
 set_target_properties(plume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

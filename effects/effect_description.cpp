@@ -2,16 +2,64 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
+#include <string>
 
+#include "effects/fire_preset.hpp"
 #include "effects/named_choice.hpp"
+#include "effects/smoke_preset.hpp"
+#include "effects/snow_preset.hpp"
 
 namespace plume {
 namespace {
 
-using EffectParser = EffectKind (*)(const JsonObject&);
+// The keys every preset entry takes before its parameters.
+constexpr std::array<std::string_view, 6> kPlacementKeys = {"type", "name", "position", "velocity", "start", "end"};
 
-constexpr std::array<NamedChoice<EffectParser>, 1> kEffectTypes = {{
-    {"particles", [](const JsonObject& o) -> EffectKind { return parse_particles_effect(o); }},
+EffectPlacement parse_placement(const JsonObject& o) {
+  EffectPlacement p;
+  p.position = o.get("position", p.position, &JsonNode::vec3);
+  p.velocity = o.get("velocity", p.velocity, &JsonNode::vec3);
+  p.start = o.get("start", p.start, &JsonNode::non_negative_number);
+  if (const auto end = o.find("end")) {
+    p.end = end->number();
+    if (!(p.end > p.start)) {
+      char start[32];
+      std::snprintf(start, sizeof start, "%g", p.start);
+      end->fail("expected an end after the start (" + std::string(start) + " s), got " + end->describe());
+    }
+  }
+  return p;
+}
+
+template <class Params>
+Params parse_parameters(const JsonObject& o, std::span<const PresetParameter<Params>> table, Params params) {
+  const std::vector<std::string_view> keys = parameter_keys(std::span<const std::string_view>(kPlacementKeys), table);
+  o.allow_only(std::span<const std::string_view>(keys));
+  read_parameters(o, table, params);
+  return params;
+}
+
+template <EmitterPreset kPreset>
+EffectKind parse_emitter_effect(const JsonObject& o) {
+  return EmitterEffect{kPreset, parse_parameters(o, emitter_effect_parameters(), preset_defaults(kPreset))};
+}
+
+EffectKind parse_fireworks(const JsonObject& o) {
+  return FireworksEffect{parse_parameters(o, fireworks_parameters(), FireworksParameters{})};
+}
+
+struct EffectType {
+  EffectKind (*parse)(const JsonObject&);
+  bool placed;  // takes position, velocity, start and end
+};
+
+constexpr std::array<NamedChoice<EffectType>, 5> kEffectTypes = {{
+    {"particles", {[](const JsonObject& o) -> EffectKind { return parse_particles_effect(o); }, false}},
+    {"smoke", {parse_emitter_effect<EmitterPreset::smoke>, true}},
+    {"fire", {parse_emitter_effect<EmitterPreset::fire>, true}},
+    {"snow", {parse_emitter_effect<EmitterPreset::snow>, true}},
+    {"fireworks", {parse_fireworks, true}},
 }};
 
 // Names end up in CSV dumps and in calls from a host that picks an effect by name, so
@@ -25,11 +73,21 @@ bool is_plain_name(const std::string& name) {
 
 }  // namespace
 
+EmitterEffectParameters preset_defaults(EmitterPreset preset) {
+  switch (preset) {
+    case EmitterPreset::smoke: return smoke_defaults();
+    case EmitterPreset::fire: return fire_defaults();
+    case EmitterPreset::snow: return snow_defaults();
+  }
+  return smoke_defaults();
+}
+
 EffectDescription parse_effect(const JsonNode& node, std::size_t index) {
   const JsonObject o = node.object();
   const JsonNode type = o.at("type");
-  const EffectParser parse = choose(type, "effect type", kEffectTypes);
-  EffectDescription effect{type.string() + std::to_string(index), parse(o)};
+  const EffectType& kind = choose(type, "effect type", kEffectTypes);
+  EffectDescription effect{type.string() + std::to_string(index), type.string(),
+                           kind.placed ? parse_placement(o) : EffectPlacement{}, kind.parse(o)};
   if (const auto name = o.find("name")) {
     effect.name = name->string();
     if (!is_plain_name(effect.name)) {

@@ -1,26 +1,51 @@
 #pragma once
-// One entry of a scene's "effects": its name and what kind of effect it is. Each kind is
-// a description struct with a parser and a build_system() overload in its own file
-// (particles_effect.hpp); adding a kind adds it to EffectKind and to the table of
-// effect_description.cpp.
+// One entry of a scene's "effects": its name, type, placement and what kind of effect it
+// is. Each kind is a description with its parser (particles_effect.hpp for "particles";
+// the presets' parameter tables for smoke, fire, snow and fireworks); the table of
+// effect_description.cpp maps type names to them.
+//
+// A preset entry takes the keys every preset takes, then any of its preset's parameters as
+// overrides of the defaults:
+//   {"type": "smoke", "name": "chimney", "position": [0, 5, 0], "velocity": [0, 0, 0],
+//    "start": 0, "end": 10, "rate": 80, "wind": [1, 0, 0]}
 #include <cstddef>
 #include <string>
 #include <variant>
 
+#include "effects/effect_placement.hpp"
+#include "effects/emitter_effect.hpp"
+#include "effects/fireworks_preset.hpp"
 #include "effects/json_reader.hpp"
 #include "effects/particles_effect.hpp"
 
 namespace plume {
 
-using EffectKind = std::variant<ParticlesEffect>;
+// The one-emitter presets, sharing EmitterEffectParameters.
+enum class EmitterPreset { smoke, fire, snow };
+
+struct EmitterEffect {
+  EmitterPreset preset = EmitterPreset::smoke;
+  EmitterEffectParameters parameters;
+};
+
+struct FireworksEffect {
+  FireworksParameters parameters;
+};
+
+using EffectKind = std::variant<ParticlesEffect, EmitterEffect, FireworksEffect>;
 
 struct EffectDescription {
   std::string name;  // unique in its scene: letters, digits, '_', '-', '.'
+  std::string type;  // "particles", "smoke", "fire", "snow", "fireworks"
+  EffectPlacement placement;
   EffectKind kind;
 };
 
+// The defaults of a one-emitter preset.
+EmitterEffectParameters preset_defaults(EmitterPreset preset);
+
 // Reads entry `index` of "effects". "type" is required; "name" defaults to
-// "<type><index>", e.g. "particles0".
+// "<type><index>", e.g. "smoke0".
 EffectDescription parse_effect(const JsonNode& node, std::size_t index);
 
 }  // namespace plume

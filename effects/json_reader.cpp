@@ -68,6 +68,12 @@ double JsonNode::positive_number() const {
   return v;
 }
 
+double JsonNode::non_negative_number() const {
+  const double v = number();
+  if (!(v >= 0.0)) fail("expected a non-negative number, got " + describe());
+  return v;
+}
+
 float JsonNode::real() const {
   const double v = number();
   if (std::fabs(v) > std::numeric_limits<float>::max()) {
@@ -161,8 +167,11 @@ JsonObject JsonNode::object(std::initializer_list<std::string_view> keys) const 
 
 JsonObject::JsonObject(JsonNode node) : node_(std::move(node)) {}
 
-void JsonObject::allow_only(std::initializer_list<std::string_view> key_list) const {
-  const std::span<const std::string_view> keys(key_list.begin(), key_list.size());
+void JsonObject::allow_only(std::initializer_list<std::string_view> keys) const {
+  allow_only(std::span<const std::string_view>(keys.begin(), keys.size()));
+}
+
+void JsonObject::allow_only(std::span<const std::string_view> keys) const {
   for (const auto& [key, member] : node_.value().items()) {
     bool known = false;
     for (std::string_view k : keys) known = known || k == key;

@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,6 +38,7 @@ class JsonNode {
   // Numbers. Floats must fit a float, since that is what the pools store.
   [[nodiscard]] double number() const;                 // finite
   [[nodiscard]] double positive_number() const;        // finite, > 0
+  [[nodiscard]] double non_negative_number() const;    // finite, >= 0
   [[nodiscard]] float real() const;                    // within float range
   [[nodiscard]] float non_negative_real() const;       // >= 0
   [[nodiscard]] float positive_real() const;           // > 0
@@ -69,6 +71,7 @@ class JsonObject {
   [[nodiscard]] const JsonNode& node() const noexcept { return node_; }
   // Fails on the first key outside `keys`: "unknown key (did you mean "integrator"?)".
   void allow_only(std::initializer_list<std::string_view> keys) const;
+  void allow_only(std::span<const std::string_view> keys) const;
 
   [[nodiscard]] std::optional<JsonNode> find(std::string_view key) const;
   // A required member: fails with "missing key "type"" on the object's path.

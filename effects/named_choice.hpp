@@ -1,10 +1,14 @@
 #pragma once
 // A string in a scene that picks one of a fixed set: a force type, an effect type, a
-// layout. An unknown name fails with the valid ones listed:
-//   /effects/0/type: unknown effect type "smok" (valid: particles)
+// layout. An unknown name fails with the nearest valid one suggested, or, when none is
+// near, the valid ones listed:
+//   /effects/0/type: unknown effect type "smok" (did you mean "smoke"?)
+//   /effects/0/type: unknown effect type "rain" (valid: particles, smoke, fire, snow, fireworks)
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "effects/closest_match.hpp"
 #include "effects/json_reader.hpp"
 
 namespace plume {
@@ -34,7 +38,13 @@ const auto& choose(const JsonNode& node, std::string_view what, const Choices& c
     if (c.name == name) return c.value;
   }
   // dump() quotes and escapes the name, so even control characters keep the message one line.
-  node.fail("unknown " + std::string(what) + " " + node.value().dump() + " (valid: " + choice_names(choices) + ")");
+  const std::string unknown = "unknown " + std::string(what) + " " + node.value().dump();
+  std::vector<std::string_view> names;
+  for (const auto& c : choices) names.push_back(c.name);
+  if (const auto suggestion = closest_match(name, names)) {
+    node.fail(unknown + " (did you mean \"" + std::string(*suggestion) + "\"?)");
+  }
+  node.fail(unknown + " (valid: " + choice_names(choices) + ")");
 }
 
 }  // namespace plume

@@ -53,14 +53,43 @@ ForceField parse_attractor(const JsonObject& o) {
   return f;
 }
 
+ForceField parse_buoyancy(const JsonObject& o) {
+  o.allow_only({"type", "up", "lift", "cooling_time"});
+  Buoyancy f;
+  f.up = o.get("up", f.up, &JsonNode::direction);
+  f.lift = o.get("lift", f.lift, &JsonNode::real);
+  // The lift falls off as 1 / (1 + age / t_c): t_c = 0 would divide by zero.
+  f.cooling_time = o.get("cooling_time", f.cooling_time, &JsonNode::positive_real);
+  return f;
+}
+
+std::uint32_t noise_seed(const JsonNode& node) {
+  const std::uint64_t seed = node.unsigned_integer();
+  if (seed > 0xffffffffu) node.fail("expected a seed from 0 to 4294967295, got " + node.describe());
+  return static_cast<std::uint32_t>(seed);
+}
+
+ForceField parse_curl_noise(const JsonObject& o) {
+  o.allow_only({"type", "amplitude", "scale", "drift", "seed"});
+  CurlNoise f;
+  f.amplitude = o.get("amplitude", f.amplitude, &JsonNode::non_negative_real);
+  // The noise is sampled at x / scale.
+  f.scale = o.get("scale", f.scale, &JsonNode::positive_real);
+  f.drift = o.get("drift", f.drift, &JsonNode::vec3);
+  f.seed = o.get("seed", f.seed, noise_seed);
+  return f;
+}
+
 using ForceParser = ForceField (*)(const JsonObject&);
 
-constexpr std::array<NamedChoice<ForceParser>, 5> kForceTypes = {{
+constexpr std::array<NamedChoice<ForceParser>, 7> kForceTypes = {{
     {"gravity", parse_gravity},
     {"drag", parse_drag},
     {"wind", parse_wind},
     {"vortex", parse_vortex},
     {"attractor", parse_attractor},
+    {"buoyancy", parse_buoyancy},
+    {"curl_noise", parse_curl_noise},
 }};
 
 ForceField parse_force(const JsonNode& node) {

@@ -1,7 +1,7 @@
 #include "effects/scene.hpp"
 
-#include <cerrno>
-#include <cstdio>
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -11,6 +11,7 @@
 #include "effects/json_reader.hpp"
 #include "effects/physics_parsers.hpp"
 #include "effects/scene_error.hpp"
+#include "effects/text_file.hpp"
 #include "effects/world_options.hpp"
 
 namespace plume {
@@ -31,6 +32,28 @@ int parse_threads(const JsonNode& node) {
   return static_cast<int>(threads);
 }
 
+// A duration a whisker over a whole number of steps (10 s of 1/240 s steps computes as
+// 2400.0000000000005) takes that many, not one more.
+constexpr double kStepRounding = 1e-9;
+constexpr double kMostSteps = 9007199254740992.0;  // 2^53: counts stay exact in a double
+
+float field_of_view(const JsonNode& node) {
+  const float fov = node.real();
+  if (!(fov > 0.0f && fov < 180.0f)) node.fail("expected a field of view in (0, 180) degrees, got " + node.describe());
+  return fov;
+}
+
+Camera parse_camera(const JsonNode& node) {
+  const JsonObject o = node.object({"eye", "target", "up", "fov"});
+  Camera c;
+  c.eye = o.get("eye", c.eye, &JsonNode::vec3);
+  c.target = o.get("target", c.target, &JsonNode::vec3);
+  c.up = o.get("up", c.up, &JsonNode::direction);
+  c.fov_degrees = o.get("fov", c.fov_degrees, field_of_view);
+  if (c.eye == c.target) node.fail("the camera's eye and target coincide: it looks nowhere");
+  return c;
+}
+
 std::vector<EffectDescription> parse_effects(const JsonNode& array) {
   std::vector<EffectDescription> effects;
   std::map<std::string, std::string, std::less<>> pointer_of_name;
@@ -48,14 +71,29 @@ std::vector<EffectDescription> parse_effects(const JsonNode& array) {
 Scene parse_scene(std::string_view text, std::string_view source_name) {
   const std::string source(source_name);
   const nlohmann::json document = parse_json_document(text, source);
-  const JsonObject o = JsonNode(document, "", source).object(
-      {"dt", "integrator", "seed", "threads", "steps", "forces", "planes", "effects"});
+  const JsonObject o = JsonNode(document, "", source).object({"dt", "substeps", "fps", "steps", "duration",
+                                                              "integrator", "seed", "threads", "camera", "forces",
+                                                              "planes", "effects"});
   Scene scene;
+  scene.fps = o.get("fps", scene.fps, &JsonNode::positive_number);
   scene.dt = o.get("dt", scene.dt, &JsonNode::positive_number);
+  if (const auto substeps = o.find("substeps")) {
+    if (o.find("dt")) substeps->fail("give \"dt\" or \"substeps\", not both");
+    scene.dt = 1.0 / (scene.fps * static_cast<double>(substeps->positive_integer()));
+  }
+  scene.steps = o.get("steps", scene.steps, &JsonNode::unsigned_integer);
+  if (const auto duration = o.find("duration")) {
+    if (o.find("steps")) duration->fail("give \"steps\" or \"duration\", not both");
+    const double steps = std::ceil(duration->non_negative_number() / scene.dt - kStepRounding);
+    if (!(steps < kMostSteps)) {
+      duration->fail("expected a duration of fewer than 2^53 steps, got " + duration->describe() + " s");
+    }
+    scene.steps = static_cast<std::uint64_t>(std::max(steps, 0.0));
+  }
   scene.integrator = o.get("integrator", scene.integrator, parse_integrator_name);
   scene.seed = o.get("seed", scene.seed, &JsonNode::unsigned_integer);
   scene.threads = o.get("threads", scene.threads, parse_threads);
-  scene.steps = o.get("steps", scene.steps, &JsonNode::unsigned_integer);
+  if (const auto camera = o.find("camera")) scene.camera = parse_camera(*camera);
   if (const auto forces = o.find("forces")) scene.forces = parse_forces(*forces);
   if (const auto planes = o.find("planes")) scene.planes = parse_planes(*planes);
   if (const auto effects = o.find("effects")) scene.effects = parse_effects(*effects);
@@ -63,18 +101,7 @@ Scene parse_scene(std::string_view text, std::string_view source_name) {
 }
 
 Scene load_scene(const std::filesystem::path& path) {
-  const auto unreadable = [&path] {
-    return SceneError("cannot read scene file \"" + path.string() + "\": " + std::strerror(errno));
-  };
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
-  if (!file) throw unreadable();
-  std::string text;
-  char buffer[1 << 16];
-  std::size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, got);
-  // A directory opens fine and fails on the first read (EISDIR).
-  if (std::ferror(file.get())) throw unreadable();
-  return parse_scene(text, path.string());
+  return parse_scene(read_text_file(path, "scene"), path.string());
 }
 
 }  // namespace plume

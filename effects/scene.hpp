@@ -1,11 +1,13 @@
 #pragma once
 // A scene: the effects to build and the settings to step them with, read from JSON.
-//   {"dt": 0.004166666666666667, "integrator": "symplectic_euler", "seed": 1, "threads": 0,
-//    "steps": 240, "forces": [...], "planes": [...], "effects": [...]}
+//   {"fps": 60, "substeps": 4, "duration": 10, "integrator": "symplectic_euler", "seed": 1,
+//    "threads": 0, "camera": {...}, "forces": [...], "planes": [...], "effects": [...]}
 // Every key is optional (the defaults are the member initialisers below); unknown keys
-// are rejected at every level, and comments are allowed. Forces and planes given here act
-// on every effect, before the effect's own (physics_parsers.hpp, particles_effect.hpp).
-// Any problem throws a SceneError naming the file and the JSON path.
+// are rejected at every level, and comments are allowed. The step is "dt" seconds, or
+// 1 / (fps x substeps); the length is "steps", or "duration" seconds. Forces and planes
+// given here act on every effect, before the effect's own (physics_parsers.hpp,
+// particles_effect.hpp, the presets). Any problem throws a SceneError naming the file and
+// the JSON path.
 #include <cstdint>
 #include <filesystem>
 #include <string_view>
@@ -14,18 +16,21 @@
 #include "core/forces/force_field.hpp"
 #include "core/integrator.hpp"
 #include "core/plane_collider.hpp"
+#include "effects/camera.hpp"
 #include "effects/effect_description.hpp"
 
 namespace plume {
 
 struct Scene {
   double dt = 1.0 / 240.0;  // seconds per step, finite and > 0
+  double fps = 60.0;        // frames per second a renderer or game loop advances by
   Integrator integrator = Integrator::symplectic_euler;
   std::uint64_t seed = 1;
   // Threads the plume program runs with unless told otherwise (0: all cores). An embedding
   // host chooses its own through WorldOptions.
   int threads = 0;
   std::uint64_t steps = 240;  // what `plume simulate` runs unless told otherwise
+  Camera camera;              // kept for the renderer
   std::vector<ForceField> forces;
   std::vector<Plane> planes;
   std::vector<EffectDescription> effects;  // names unique

@@ -1,11 +1,13 @@
 #pragma once
 // What acts on a pool of particles: per-particle force fields, springs that couple
-// particles, and planes to collide with.
+// particles, planes to collide with, and how particles look as they age (for pools that
+// keep ages).
 #include <vector>
 
 #include "core/forces/force_field.hpp"
 #include "core/forces/spring_set.hpp"
 #include "core/plane_collider.hpp"
+#include "systems/attributes_over_life.hpp"
 
 namespace plume {
 
@@ -13,6 +15,7 @@ struct ParticleModel {
   std::vector<ForceField> forces;
   SpringSet springs;
   std::vector<Plane> planes;
+  AttributesOverLife look;
 };
 
 }  // namespace plume

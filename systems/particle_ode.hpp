@@ -10,6 +10,7 @@
 // stay in cache; over a whole pool (ParallelExecutor) each phase is a tbb::parallel_for,
 // and the barrier between phases is what lets springs read every particle's position.
 #include <algorithm>
+#include <chrono>
 #include <cstddef>
 
 #include "core/column_algebra.hpp"
@@ -28,10 +29,14 @@ inline constexpr std::size_t kForceGrain = 1024;
 // moderate for a 64x64 cloth (16 tasks) and balanced for larger meshes.
 inline constexpr std::size_t kSpringGrain = 256;
 
-// Per-particle scratch the derivative writes: mass (0 when pinned) and force accumulators.
+// Per-particle scratch the derivative writes: mass (0 when pinned) and force accumulators;
+// and beside it what the fields read that is not state: the particles' ages (null when the
+// pool keeps none) and a clock for the force phase (null when nobody measures it).
 struct ForceScratch {
   float* mass = nullptr;
   float* f[3] = {nullptr, nullptr, nullptr};
+  const float* age = nullptr;
+  double* force_seconds = nullptr;
 };
 
 template <class Executor>
@@ -67,11 +72,14 @@ class ParticleOde {
       for (float* c : {f[0], f[1], f[2]}) std::fill(c + b, c + e, 0.0f);
     });
     // Phase 2: accumulate, field after field on each block while it is in cache.
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point started = scratch_.force_seconds ? Clock::now() : Clock::time_point{};
     Executor::blocks(n, kForceGrain, [&](std::size_t b, std::size_t e) {
       ParticleBlock block{e - b,
                           current_.x + b, current_.y + b, current_.z + b,
                           current_.vx + b, current_.vy + b, current_.vz + b,
-                          scratch_.mass + b, f[0] + b, f[1] + b, f[2] + b};
+                          scratch_.mass + b, f[0] + b, f[1] + b, f[2] + b,
+                          scratch_.age ? scratch_.age + b : nullptr};
       for (const ForceField& force : model_.forces) accumulate(force, block, t_);
     });
     if (!model_.springs.empty()) {
@@ -80,6 +88,9 @@ class ParticleOde {
       Executor::blocks(n, kSpringGrain, [&](std::size_t b, std::size_t e) {
         model_.springs.accumulate(b, e, x, v, f);
       });
+    }
+    if (scratch_.force_seconds) {
+      *scratch_.force_seconds += std::chrono::duration<double>(Clock::now() - started).count();
     }
     // Phase 3: gather dx/dt = v and dv/dt = f/m (a pinned particle has 1/m = 0).
     Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {

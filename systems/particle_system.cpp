@@ -3,22 +3,67 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
 #include <vector>
 
 #include "core/parallel.hpp"
 #include "systems/particle_ode.hpp"
 
 namespace plume {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+void check_look(const AttributesOverLife& look, const ParticlePool& pool) {
+  if (look.flicker.amount > 0.0f && look.alpha.empty()) {
+    throw std::invalid_argument("flicker scales an alpha curve: give the look one");
+  }
+  const bool ages = pool.has(Attribute::age);
+  if (look.needs_colour() && !(ages && pool.has(Attribute::red))) {
+    throw std::invalid_argument("a colour ramp, alpha curve or flicker needs a pool with life and colour columns");
+  }
+  if (look.needs_size() && !(ages && pool.has(Attribute::size))) {
+    throw std::invalid_argument("a size curve needs a pool with life and size columns");
+  }
+}
+
+// The life and look columns of particles [first, first + count); null where the pool has none.
+LifeColumns life_columns(ParticlePool& pool, std::size_t first, std::size_t count) {
+  const auto column = [&](Attribute a) { return pool.has(a) ? pool.column(a) + first : nullptr; };
+  return {count,
+          column(Attribute::age),
+          column(Attribute::lifetime),
+          pool.marks() + first,
+          pool.serial() + first,
+          column(Attribute::red),
+          column(Attribute::green),
+          column(Attribute::blue),
+          column(Attribute::alpha),
+          column(Attribute::size)};
+}
+
+}  // namespace
 
 // Working memory of one advance_range call, sized once and reused every step.
 struct ParticleSystem::Scratch {
-  AlignedBuffer<float> mass, fx, fy, fz;
+  AlignedBuffer<float> mass, fx, fy, fz, normalised_age;
+  AlignedBuffer<float> start_x, start_y, start_z;  // positions before the step, for static friction
   std::vector<AlignedBuffer<std::uint32_t>> contact;  // one column per plane
   SolverWorkspace<ColumnState<float>> workspace;
+  StepTimings timings;  // this thread's share of the step's phases
 
+  // At least a whole chunk: the first chunk a scratch meets may be a short one (a pool's
+  // last, or a young pool), and growing later would allocate in the middle of a run.
   void reserve(std::size_t n, std::size_t planes) {
     if (mass.capacity() < n) {
-      for (auto* buffer : {&mass, &fx, &fy, &fz}) buffer->reset(n);
+      const std::size_t size = std::max(n, kChunk);
+      for (auto* buffer : {&mass, &fx, &fy, &fz, &normalised_age, &start_x, &start_y, &start_z}) buffer->reset(size);
       contact.clear();
     }
     while (contact.size() < planes) contact.emplace_back(mass.capacity());
@@ -29,13 +74,21 @@ struct ParticleSystem::ChunkScratches {
   tbb::enumerable_thread_specific<Scratch> per_thread;
 };
 
-ParticleSystem::ParticleSystem(const PoolDescription& pool, ParticleModel model)
-    : pool_(pool), model_(std::move(model)), chunk_scratch_(std::make_unique<ChunkScratches>()),
-      pool_scratch_(std::make_unique<Scratch>()) {}
+ParticleSystem::ParticleSystem(const PoolDescription& pool, ParticleModel model, double start_time)
+    : pool_(pool), model_(std::move(model)), time_(start_time), chunk_scratch_(std::make_unique<ChunkScratches>()),
+      pool_scratch_(std::make_unique<Scratch>()) {
+  check_look(model_.look, pool_);
+}
 
 ParticleSystem::~ParticleSystem() = default;
 ParticleSystem::ParticleSystem(ParticleSystem&&) noexcept = default;
 ParticleSystem& ParticleSystem::operator=(ParticleSystem&&) noexcept = default;
+
+void ParticleSystem::keep_deaths(bool keep) {
+  keep_deaths_ = keep;
+  deaths_.clear();
+  if (keep) deaths_.reserve(pool_.capacity());
+}
 
 template <class Executor>
 void ParticleSystem::advance_range(Integrator method, double h, std::size_t begin, std::size_t end,
@@ -49,28 +102,91 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
                                               pool_.column(Attribute::vy), pool_.column(Attribute::vz)}
                                      .subspan(begin, n);
   const float* inverse_mass = pool_.column(Attribute::inverse_mass) + begin;
+  const bool ages = pool_.has(Attribute::age);
+  // Rough planes hold resting particles where the step began (static friction).
+  const bool hold = std::any_of(model_.planes.begin(), model_.planes.end(),
+                                [](const Plane& p) { return p.friction > 0.0f; });
+  const bool timed = measuring_;
+  const auto now = [timed] { return timed ? Clock::now() : Clock::time_point{}; };
 
   // Before the step: the masses the fields scale by (0 for pinned particles), and where each
   // particle stands against each plane.
+  const Clock::time_point started = now();
   Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) s.mass[i] = inverse_mass[i] > 0.0f ? 1.0f / inverse_mass[i] : 0.0f;
     for (std::size_t p = 0; p < planes; ++p) {
       classify_contacts(model_.planes[p], particles.subspan(b, e - b), s.contact[p].data() + b);
     }
+    if (hold) {
+      std::copy(particles.x + b, particles.x + e, s.start_x.data() + b);
+      std::copy(particles.y + b, particles.y + e, s.start_y.data() + b);
+      std::copy(particles.z + b, particles.z + e, s.start_z.data() + b);
+    }
   });
+  const Clock::time_point classified = now();
 
+  const double forces_before = s.timings.forces;
   ParticleOde<Executor> ode(model_, particles, inverse_mass,
-                            ForceScratch{s.mass.data(), {s.fx.data(), s.fy.data(), s.fz.data()}}, time_);
+                            ForceScratch{s.mass.data(),
+                                         {s.fx.data(), s.fy.data(), s.fz.data()},
+                                         ages ? pool_.column(Attribute::age) + begin : nullptr,
+                                         timed ? &s.timings.forces : nullptr},
+                            time_);
   plume::step(method, ode, h, s.workspace);
+  const Clock::time_point integrated = now();
 
   // After the step: the lecture's post-step collision projection.
   if (planes != 0) {
     Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
       for (std::size_t p = 0; p < planes; ++p) {
-        collide(model_.planes[p], s.contact[p].data() + b, particles.subspan(b, e - b));
+        collide(model_.planes[p], s.contact[p].data() + b, particles.subspan(b, e - b),
+                StepStart{s.start_x.data() + b, s.start_y.data() + b, s.start_z.data() + b});
       }
     });
   }
+  const Clock::time_point collided = now();
+
+  // Then life: age, mark the dying, and look the part.
+  if (ages) {
+    const float step = static_cast<float>(h);
+    Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+      const LifeColumns life = life_columns(pool_, begin + b, e - b);
+      age_particles(life, step, s.normalised_age.data() + b);
+      apply_attributes_over_life(model_.look, life, s.normalised_age.data() + b);
+    });
+  }
+
+  if (timed) {
+    const Clock::time_point aged = Clock::now();
+    const double forces = s.timings.forces - forces_before;
+    s.timings.collide += seconds_between(started, classified) + seconds_between(integrated, collided);
+    s.timings.integrate += seconds_between(classified, integrated) - forces;
+    s.timings.age += seconds_between(collided, aged);
+  }
+}
+
+// Serial, in index order: deaths are recorded and survivors packed the same way whatever
+// the threads did.
+void ParticleSystem::remove_dead() {
+  const std::size_t n = pool_.alive();
+  if (keep_deaths_) {
+    deaths_.clear();
+    const std::uint8_t* marks = pool_.marks();
+    const float* x = pool_.column(Attribute::px);
+    const float* y = pool_.column(Attribute::py);
+    const float* z = pool_.column(Attribute::pz);
+    const float* vx = pool_.column(Attribute::vx);
+    const float* vy = pool_.column(Attribute::vy);
+    const float* vz = pool_.column(Attribute::vz);
+    const std::uint64_t* serial = pool_.serial();
+    // memchr skips the long runs of survivors at memory speed.
+    for (const void* hit = std::memchr(marks, 1, n); hit != nullptr;) {
+      const auto i = static_cast<std::size_t>(static_cast<const std::uint8_t*>(hit) - marks);
+      deaths_.push_back({x[i], y[i], z[i], vx[i], vy[i], vz[i], serial[i]});
+      hit = i + 1 < n ? std::memchr(marks + i + 1, 1, n - i - 1) : nullptr;
+    }
+  }
+  pool_.compact();
 }
 
 void ParticleSystem::step(Integrator method, double h) {
@@ -87,6 +203,20 @@ void ParticleSystem::step(Integrator method, double h) {
   } else {
     advance_range<ParallelExecutor>(method, h, 0, n, *pool_scratch_);
   }
+  if (pool_.has(Attribute::age)) {
+    const Clock::time_point started = measuring_ ? Clock::now() : Clock::time_point{};
+    remove_dead();
+    if (measuring_) timings_.compact += seconds_between(started, Clock::now());
+  }
+  if (measuring_) {
+    for (Scratch& scratch : chunk_scratch_->per_thread) {
+      timings_ += scratch.timings;
+      scratch.timings = {};
+    }
+    timings_ += pool_scratch_->timings;
+    pool_scratch_->timings = {};
+  }
+  particle_steps_ += n;
   time_ += h;
 }
 

@@ -5,18 +5,29 @@
 // out of the planes. Two paths, one solver code:
 //   - Without springs every particle's motion is its own small ODE, so the pool is cut into
 //     fixed chunks of kChunk particles and each task runs the whole step on one chunk in
-//     cache: load, integrate (all stages, all three derivative phases), collide, store. The
-//     pool streams through memory once per step.
+//     cache: load, integrate (all stages, all three derivative phases), collide, age and
+//     look, store. The pool streams through memory once per step.
 //   - With springs the particles are coupled, so the step runs over the whole pool, each
 //     derivative phase a parallel loop with a barrier after it.
 // Chunk boundaries are fixed multiples of kChunk and nothing is reduced across particles,
 // so the result is bit-identical for any number of threads.
+//
+// Pools that keep ages (ColumnGroup::life) also live and die: inside the parallel pass each
+// particle ages by h, is marked to die once its age reaches its lifetime (a byte of its own:
+// no races), and takes its look for its age (systems/attributes_over_life.hpp). After the
+// pass, serially: the dying are recorded in index order if deaths are kept (for sub-emitters)
+// and compacted away (ParticlePool::compact), so the survivors' order never depends on threads.
 #include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "core/integrator.hpp"
 #include "core/particle_pool.hpp"
+#include "systems/particle_death.hpp"
 #include "systems/particle_model.hpp"
+#include "systems/step_timings.hpp"
 
 namespace plume {
 
@@ -26,7 +37,11 @@ inline constexpr std::size_t kChunk = 1024;
 
 class ParticleSystem {
  public:
-  ParticleSystem(const PoolDescription& pool, ParticleModel model);
+  // The clock starts at start_time (time-dependent fields see scene time). Throws
+  // std::invalid_argument when the model's look needs columns the pool lacks (a colour
+  // ramp, alpha curve or flicker needs colour and life; a size curve size and life), or
+  // flickers without an alpha curve.
+  ParticleSystem(const PoolDescription& pool, ParticleModel model, double start_time = 0.0);
   ~ParticleSystem();
   ParticleSystem(ParticleSystem&&) noexcept;
   ParticleSystem& operator=(ParticleSystem&&) noexcept;
@@ -39,18 +54,36 @@ class ParticleSystem {
   // Advances the live particles by h seconds. Runs in the caller's task arena.
   void step(Integrator method, double h);
 
+  // With deaths kept, each step records the particles it removed, in index order, for
+  // deaths(). The record is sized to the pool's capacity once, here.
+  void keep_deaths(bool keep);
+  [[nodiscard]] std::span<const ParticleDeath> deaths() const noexcept { return deaths_; }
+
+  // Per-phase timings, summed over the steps taken while measuring (off by default: it
+  // costs a few clock reads per chunk).
+  void measure_phases(bool on) noexcept { measuring_ = on; }
+  [[nodiscard]] const StepTimings& timings() const noexcept { return timings_; }
+  // Particles stepped, summed over steps: the work done, whatever the threads.
+  [[nodiscard]] std::uint64_t particle_steps() const noexcept { return particle_steps_; }
+
  private:
   struct Scratch;
   struct ChunkScratches;
 
   template <class Executor>
   void advance_range(Integrator method, double h, std::size_t begin, std::size_t end, Scratch& scratch);
+  void remove_dead();
 
   ParticlePool pool_;
   ParticleModel model_;
   double time_ = 0.0;
   std::unique_ptr<ChunkScratches> chunk_scratch_;  // one per worker thread
   std::unique_ptr<Scratch> pool_scratch_;          // the coupled path's, pool-wide
+  bool keep_deaths_ = false;
+  std::vector<ParticleDeath> deaths_;
+  bool measuring_ = false;
+  StepTimings timings_;
+  std::uint64_t particle_steps_ = 0;
 };
 
 }  // namespace plume

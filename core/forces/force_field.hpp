@@ -7,6 +7,8 @@
 #include <variant>
 
 #include "core/forces/attractor.hpp"
+#include "core/forces/buoyancy.hpp"
+#include "core/forces/curl_noise.hpp"
 #include "core/forces/drag.hpp"
 #include "core/forces/gravity.hpp"
 #include "core/forces/vortex.hpp"
@@ -14,7 +16,7 @@
 
 namespace plume {
 
-using ForceField = std::variant<Gravity, Drag, Wind, Vortex, Attractor>;
+using ForceField = std::variant<Gravity, Drag, Wind, Vortex, Attractor, Buoyancy, CurlNoise>;
 
 inline void accumulate(const ForceField& force, const ParticleBlock& block, double t) {
   std::visit([&](const auto& f) { f.accumulate(block, t); }, force);

@@ -131,6 +131,18 @@ Command parse_simulate(std::span<const std::string_view> args) {
   return options;
 }
 
+Command parse_check(std::span<const std::string_view> args) {
+  CheckOptions options;
+  for (const std::string_view arg : args) {
+    if (arg == "--help" || arg == "-h") return HelpRequest{};
+    if (arg.size() >= 2 && arg[0] == '-') throw UsageError("check takes no options, got " + quoted(arg));
+    if (!options.scene.empty()) throw UsageError("check takes one scene file, got a second: " + quoted(arg));
+    options.scene = std::string(arg);
+  }
+  if (options.scene.empty()) throw UsageError("check needs a scene file (see plume --help)");
+  return options;
+}
+
 }  // namespace
 
 Command parse_arguments(std::span<const std::string_view> args) {
@@ -139,7 +151,17 @@ Command parse_arguments(std::span<const std::string_view> args) {
   if (command == "help" || command == "--help" || command == "-h") return HelpRequest{};
   if (command == "--version") return VersionRequest{};
   if (command == "simulate") return parse_simulate(args.subspan(1));
-  constexpr std::array<std::string_view, 4> kCommands = {"simulate", "help", "--help", "--version"};
+  if (command == "check") return parse_check(args.subspan(1));
+  if (command == "accuracy") {
+    if (auto options = parse_accuracy_arguments(args.subspan(1))) return *std::move(options);
+    return HelpRequest{};
+  }
+  if (command == "effects") {
+    if (args.size() > 1) throw UsageError("effects takes no arguments, got " + quoted(args[1]));
+    return EffectsRequest{};
+  }
+  constexpr std::array<std::string_view, 7> kCommands = {"simulate", "check", "effects", "accuracy",
+                                                         "help",     "--help", "--version"};
   throw UsageError("unknown command " + quoted(command) + suggestion(command, kCommands) + " (see plume --help)");
 }
 

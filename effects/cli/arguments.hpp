@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "core/integrator.hpp"
+#include "effects/cli/accuracy_arguments.hpp"
 
 namespace plume::cli {
 
@@ -28,7 +29,15 @@ struct SimulateOptions {
   std::optional<std::uint64_t> dump_every;  // with dump: every K steps, and the last
 };
 
-using Command = std::variant<HelpRequest, VersionRequest, SimulateOptions>;
+// plume effects: the presets and their parameters.
+struct EffectsRequest {};
+
+// plume check SCENE: validate a scene and say what it would simulate.
+struct CheckOptions {
+  std::string scene;
+};
+
+using Command = std::variant<HelpRequest, VersionRequest, SimulateOptions, EffectsRequest, CheckOptions, AccuracyOptions>;
 
 // `args` are the program's arguments after its name.
 Command parse_arguments(std::span<const std::string_view> args);

@@ -25,6 +25,8 @@ class AtomicOutputFile {
   AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
 
   [[nodiscard]] std::FILE* stream() noexcept { return stream_; }
+  // Where the content goes until commit(), for a program that writes the file itself.
+  [[nodiscard]] const std::string& temporary_path() const noexcept { return temporary_; }
   // Flushes, closes and renames the temporary onto the target; throws OutputError.
   void commit();
 

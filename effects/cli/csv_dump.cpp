@@ -30,28 +30,37 @@ void CsvDump::write_state(const World& world) {
   prefix += ',';
   append(prefix, world.time());
   prefix += ',';
-  const Attribute columns[6] = {Attribute::px, Attribute::py, Attribute::pz,
-                                Attribute::vx, Attribute::vy, Attribute::vz};
   for (const Effect& effect : world.effects()) {
-    const ParticlePool& pool = effect.system.pool();
-    const std::uint64_t* serial = pool.serial();
-    order_.resize(pool.alive());
-    std::iota(order_.begin(), order_.end(), std::size_t{0});
-    std::sort(order_.begin(), order_.end(), [serial](std::size_t a, std::size_t b) { return serial[a] < serial[b]; });
-    for (std::size_t i : order_) {
-      buffer_ += prefix;
-      buffer_ += effect.name;
-      buffer_ += ',';
-      append(buffer_, serial[i]);
-      for (Attribute a : columns) {
-        buffer_ += ',';
-        append(buffer_, pool.column(a)[i]);
-      }
-      buffer_ += '\n';
-      if (buffer_.size() >= kFlushBytes) flush();
+    for (const EffectLayer& layer : effect.layers()) {
+      if (layer.system) write_pool(prefix, layer_label(effect, layer), layer.system->pool());
     }
   }
   flush();
+}
+
+std::string CsvDump::layer_label(const Effect& effect, const EffectLayer& layer) {
+  return effect.layers().size() == 1 ? effect.name() : effect.name() + "/" + layer.blueprint.name;
+}
+
+void CsvDump::write_pool(const std::string& prefix, const std::string& label, const ParticlePool& pool) {
+  const Attribute columns[6] = {Attribute::px, Attribute::py, Attribute::pz,
+                                Attribute::vx, Attribute::vy, Attribute::vz};
+  const std::uint64_t* serial = pool.serial();
+  order_.resize(pool.alive());
+  std::iota(order_.begin(), order_.end(), std::size_t{0});
+  std::sort(order_.begin(), order_.end(), [serial](std::size_t a, std::size_t b) { return serial[a] < serial[b]; });
+  for (std::size_t i : order_) {
+    buffer_ += prefix;
+    buffer_ += label;
+    buffer_ += ',';
+    append(buffer_, serial[i]);
+    for (Attribute a : columns) {
+      buffer_ += ',';
+      append(buffer_, pool.column(a)[i]);
+    }
+    buffer_ += '\n';
+    if (buffer_.size() >= kFlushBytes) flush();
+  }
 }
 
 // Write errors stick to the stream; AtomicOutputFile::commit() reports them.

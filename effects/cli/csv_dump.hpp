@@ -1,6 +1,7 @@
 #pragma once
 // Particle state as CSV, one row per live particle:
 //   step,time,effect,id,x,y,z,vx,vy,vz
+// effect is the effect's name, or "name/layer" for an effect of several pools ("show/sparks").
 // id is the particle's spawn serial and rows of an effect come in serial order, so dumps
 // of the same state compare equal line by line. Numbers are written in the shortest form
 // that reads back to the same bits (std::to_chars).
@@ -22,6 +23,8 @@ class CsvDump {
   void write_state(const World& world);
 
  private:
+  static std::string layer_label(const Effect& effect, const EffectLayer& layer);
+  void write_pool(const std::string& prefix, const std::string& label, const ParticlePool& pool);
   void flush();
 
   std::FILE* stream_;

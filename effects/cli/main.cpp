@@ -9,8 +9,11 @@
 #include <variant>
 #include <vector>
 
+#include "effects/cli/accuracy_command.hpp"
 #include "effects/cli/arguments.hpp"
 #include "effects/cli/atomic_output_file.hpp"
+#include "effects/cli/check_command.hpp"
+#include "effects/cli/effects_command.hpp"
 #include "effects/cli/simulate_command.hpp"
 #include "effects/cli/usage.hpp"
 #include "effects/cli/usage_error.hpp"
@@ -50,6 +53,18 @@ struct Dispatch {
   }
   int operator()(const plume::cli::SimulateOptions& options) const {
     plume::cli::simulate(options, stdout);
+    return kSuccess;
+  }
+  int operator()(const plume::cli::EffectsRequest&) const {
+    plume::cli::list_effects(stdout);
+    return kSuccess;
+  }
+  int operator()(const plume::cli::AccuracyOptions& options) const {
+    plume::cli::accuracy(options, stdout);
+    return kSuccess;
+  }
+  int operator()(const plume::cli::CheckOptions& options) const {
+    plume::cli::check(options, stdout);
     return kSuccess;
   }
 };

@@ -11,19 +11,25 @@
 
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/csv_dump.hpp"
+#include "effects/cli/report_format.hpp"
 #include "effects/scene.hpp"
 #include "effects/world.hpp"
 
 namespace plume::cli {
 namespace {
 
+// Milliseconds per step of `seconds` spent over `steps` steps.
+double per_step_ms(double seconds, std::size_t steps) {
+  return steps == 0 ? 0.0 : 1e3 * seconds / static_cast<double>(steps);
+}
+
 void print_summary(std::FILE* out, const SimulateOptions& options, const World& world, double wall_seconds) {
   std::size_t particles = 0;
   std::string listing;
   for (const Effect& effect : world.effects()) {
-    const std::size_t n = effect.system.pool().alive();
+    const std::size_t n = effect.alive();
     particles += n;
-    listing += (listing.empty() ? " (" : ", ") + effect.name + ": " + std::to_string(n);
+    listing += (listing.empty() ? " (" : ", ") + effect.name() + ": " + std::to_string(n);
   }
   if (!listing.empty()) listing += ")";
   std::fprintf(out, "scene      %s\n", options.scene.c_str());
@@ -35,6 +41,23 @@ void print_summary(std::FILE* out, const SimulateOptions& options, const World& 
   std::fprintf(out, "wall       %.3f s on %d threads", wall_seconds, world.arena().max_concurrency());
   if (wall_seconds > 0.0) std::fprintf(out, ", %.0f steps/s", static_cast<double>(world.steps_taken()) / wall_seconds);
   std::fprintf(out, "\n");
+  if (world.effects().empty()) return;
+
+  const std::size_t steps = world.steps_taken();
+  std::fprintf(out, "\n%-16s %-10s %9s %9s %9s %10s %8s %8s %9s %8s %8s %8s\n", "effect", "type", "live", "peak",
+               "dropped", "memory", "emit", "forces", "integrate", "collide", "age", "compact");
+  for (const Effect& effect : world.effects()) {
+    const StepTimings t = effect.timings();
+    std::fprintf(out, "%-16s %-10s %9zu %9zu %9llu %10s %8.3f %8.3f %9.3f %8.3f %8.3f %8.3f\n", effect.name().c_str(),
+                 effect.type().c_str(), effect.alive(), effect.peak_alive(),
+                 static_cast<unsigned long long>(effect.overflowed()), megabytes(effect.bytes()).c_str(),
+                 per_step_ms(effect.emit_seconds(), steps), per_step_ms(t.forces, steps),
+                 per_step_ms(t.integrate, steps), per_step_ms(t.collide, steps), per_step_ms(t.age, steps),
+                 per_step_ms(t.compact, steps));
+  }
+  std::fprintf(out,
+               "phases in ms per step; forces, integrate, collide and age summed over threads; dropped: spawns\n"
+               "that found the pool full (the newcomers are dropped, the living kept)\n");
 }
 
 }  // namespace
@@ -44,7 +67,9 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
   const std::uint64_t steps = options.steps.value_or(scene.steps);
   if (options.dt) scene.dt = *options.dt;
   if (options.integrator) scene.integrator = *options.integrator;
-  const WorldOptions world_options{.threads = options.threads.value_or(scene.threads)};
+  // Phases are timed only for the summary: their clock reads cost a little.
+  const bool summary = !options.hash && !options.dump;
+  const WorldOptions world_options{.threads = options.threads.value_or(scene.threads), .measure_phases = summary};
 
   // Opened before the world is built, so a bad output path fails before any work.
   std::optional<AtomicOutputFile> dump_file;
@@ -73,7 +98,7 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
   if (dump_file) dump_file->commit();
 
   if (options.hash) std::fprintf(out, "state-hash: %s\n", world.state_hash().c_str());
-  if (!options.hash && !options.dump) print_summary(out, options, world, wall.count());
+  if (summary) print_summary(out, options, world, wall.count());
 }
 
 }  // namespace plume::cli

@@ -1,16 +1,68 @@
 #include "effects/cli/usage.hpp"
 
+#include <cstdio>
+#include <vector>
+
 #include "core/integrator.hpp"
+#include "systems/reference/accuracy_method.hpp"
+#include "systems/reference/accuracy_study.hpp"
+#include "systems/reference/reference_problems.hpp"
 
 namespace plume::cli {
+namespace {
+
+std::string problem_names() {
+  std::string out;
+  for (const ReferenceProblem& p : reference_problems()) {
+    if (!out.empty()) out += ", ";
+    out += p.name;
+  }
+  return out;
+}
+
+// Wrapped to the help text's column.
+std::string method_names() {
+  std::string out, line;
+  for (const AccuracyMethod& m : accuracy_methods()) {
+    if (line.size() + m.name.size() + 2 > 58) {
+      out += line + ",\n                     ";
+      line.clear();
+    } else if (!line.empty()) {
+      line += ", ";
+    }
+    line += m.name;
+  }
+  return out + line;
+}
+
+// "0.1,0.05,...".
+std::string listed(const std::vector<double>& values) {
+  std::string out;
+  char text[32];
+  for (double v : values) {
+    std::snprintf(text, sizeof text, "%g", v);
+    if (!out.empty()) out += ',';
+    out += text;
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string usage_text() {
   return "Usage: plume simulate SCENE [options]\n"
+         "       plume check SCENE\n"
+         "       plume effects\n"
+         "       plume accuracy [--problem NAME|all] [--method NAME|all] [--dt LIST] [--tol LIST]\n"
+         "                      [--t-end T] [--tableau FILE.json] [--repeats N] [--csv FILE]\n"
+         "                      [--plot FILE.png]\n"
          "       plume help | --help\n"
          "       plume --version\n"
          "\n"
-         "simulate steps the effects of a scene file (JSON) and reports on them: a short\n"
-         "summary, or what --hash and --dump ask for.\n"
+         "simulate steps the effects of a scene file (JSON) and reports on them: a summary\n"
+         "with each effect's live count and each phase's time, or what --hash and --dump ask for.\n"
+         "check validates a scene and prints what simulate would build and step.\n"
+         "effects lists the effect presets and their parameters with defaults.\n"
          "\n"
          "Options (each overrides the scene's setting):\n"
          "  --steps N          number of steps (scene \"steps\", default 240)\n"
@@ -21,6 +73,21 @@ std::string usage_text() {
          "  --dump FILE.csv    write the final state as CSV:\n"
          "                     step,time,effect,id,x,y,z,vx,vy,vz (id: the particle's serial)\n"
          "  --dump-every K     with --dump, write steps 0, K, 2K, ... and the last one\n"
+         "\n"
+         "accuracy integrates reference problems with exact solutions and measures each\n"
+         "method's max-norm error at t_end, its steps, rejected steps, derivative\n"
+         "evaluations and time, and fits its order of convergence. Lists are comma-separated.\n"
+         "  --problem NAMES    " + problem_names() + " (default all)\n"
+         "  --method NAMES     " + method_names() + "\n"
+         "                     (default all; bs32, dopri54 and odeint_dopri5 adapt their steps)\n"
+         "  --dt LIST          fixed steps, rounded to end on t_end (default " + listed(StudyPlan{}.steps) + ")\n"
+         "  --tol LIST         adaptive tolerances, absolute = relative (default " + listed(StudyPlan{}.tolerances) + ")\n"
+         "  --t-end T          end time for every problem (default: each problem's own)\n"
+         "  --tableau FILE     add a Butcher tableau {\"name\", \"c\", \"a\", \"b\", \"b_hat\"} as a method\n"
+         "                     (and NAME_adaptive where it has b_hat)\n"
+         "  --repeats N        time each run as the median of N (default " + std::to_string(StudyPlan{}.repeats) + ")\n"
+         "  --csv FILE         write problem,method,dt,tol,steps,rejected,f_evals,error,seconds,stable\n"
+         "  --plot FILE.png    draw the work-precision diagram (error against time) with gnuplot\n"
          "\n"
          "Exit status: 0 success, 1 runtime failure, 2 bad usage or bad input.\n";
 }

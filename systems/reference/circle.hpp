@@ -1,34 +1,33 @@
 #pragma once
 // The lecture's first example: x' = [[0, 1], [-1, 0]] x, whose exact solutions go round the
 // origin on circles, x(t) = R(t) x(0) with R(t) = [[cos t, sin t], [-sin t, cos t]].
-// Euler spirals outwards; better methods stay on the circle longer. It is also the unit
-// harmonic oscillator q' = p, p' = -q, so it is a second-order system: x[0] is the position
-// and x[1] the velocity.
+// Euler spirals outwards, its radius growing by sqrt(1 + h^2) a step, (1 + h^2)^(pi/h) a
+// revolution; better methods stay on the circle longer. It is also the unit harmonic
+// oscillator q' = p, p' = -q, so it is a second-order system: x[0] is the position and x[1]
+// the velocity.
 #include <Eigen/Core>
 #include <cmath>
+#include <cstddef>
 
-#include "core/eigen_algebra.hpp"
+#include "systems/reference/reference_state.hpp"
 
 namespace plume {
 
-class CircleProblem {
+class CircleProblem : public ReferenceState {
  public:
-  using Algebra = EigenAlgebra<double>;
-  using State = Algebra::State;
   static constexpr bool second_order = true;
 
-  explicit CircleProblem(double x0 = 1.0, double x1 = 0.0) : initial_(2), x_(2) {
+  explicit CircleProblem(double x0 = 1.0, double x1 = 0.0) : ReferenceState(2), initial_(2) {
     initial_ << x0, x1;
     x_ = initial_;
   }
 
-  [[nodiscard]] std::size_t dimension() const { return 2; }
-  [[nodiscard]] double time() const { return t_; }
-  void set_time(double t) { t_ = t; }
-  void get_state(State& x) const { x = x_; }
-  void set_state(const State& x) { x_ = x; }
   void derivative(State& dx) const {
     dx << x_[1], -x_[0];
+  }
+  void jacobian(Eigen::MatrixXd& j) const {
+    j.resize(2, 2);
+    j << 0.0, 1.0, -1.0, 0.0;
   }
 
   [[nodiscard]] State exact(double t) const {
@@ -42,8 +41,6 @@ class CircleProblem {
 
  private:
   State initial_;
-  State x_;
-  double t_ = 0.0;
 };
 
 }  // namespace plume

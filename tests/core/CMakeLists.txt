@@ -7,6 +7,16 @@ plume_test_binary(plume_core_tests
   spring_set_test.cpp
   plane_collider_test.cpp
   force_field_test.cpp
-  random_test.cpp)
+  random_test.cpp
+  curl_noise_test.cpp
+  buoyancy_test.cpp
+  algebra_combinations_test.cpp
+  butcher_tableau_test.cpp
+  explicit_runge_kutta_test.cpp
+  adaptive_runge_kutta_test.cpp
+  implicit_euler_test.cpp
+  allocation_counter.cpp)
 # The reference problems the solvers are measured on live in systems/.
 target_link_libraries(plume_core_tests PRIVATE plume::systems)
+# allocation_counter.cpp counts the binary's mallocs (Eigen's allocations among them).
+target_link_options(plume_core_tests PRIVATE "LINKER:--wrap=malloc")

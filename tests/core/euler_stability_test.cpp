@@ -60,7 +60,7 @@ TEST(EulerSpeedLimit, StepsFollowTheExactDecayWhenSmall) {
   DecayProblem problem(kStiffness);
   SolverWorkspace<DecayProblem::State> workspace;
   for (int i = 0; i < 1000; ++i) step(Integrator::rk4, problem, 1e-4, workspace);
-  EXPECT_NEAR(problem.value(), problem.exact(0.1), 1e-12);
+  EXPECT_NEAR(problem.value(), problem.exact(0.1)[0], 1e-12);
 }
 
 }  // namespace

@@ -74,7 +74,7 @@ TEST(CircleEnergy, EulerSpiralsOutSymplecticMethodsStayOnTheCircle) {
 }
 
 TEST(Integrators, NamesRoundTrip) {
-  for (Integrator m : kIntegrators) EXPECT_EQ(parse_integrator(name(m)), m);
+  for (Integrator m : kAllIntegrators) EXPECT_EQ(parse_integrator(name(m)), m);
   EXPECT_FALSE(parse_integrator("rk5").has_value());
 }
 

@@ -5,8 +5,19 @@ plume_test_binary(plume_effects_tests
   scene_errors_test.cpp
   particle_budget_test.cpp
   world_test.cpp
-  cli_test.cpp)
+  cli_test.cpp
+  presets_test.cpp
+  effect_window_test.cpp
+  world_advance_test.cpp
+  preset_scene_test.cpp
+  effects_cli_test.cpp
+  step_allocation_test.cpp
+  ../core/allocation_counter.cpp
+  tableau_file_test.cpp
+  accuracy_command_test.cpp)
 target_link_libraries(plume_effects_tests PRIVATE plume::effects)
+# allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
+target_link_options(plume_effects_tests PRIVATE "LINKER:--wrap=malloc")
 # The end-to-end tests run the built program on the example scenes.
 add_dependencies(plume_effects_tests plume)
 target_compile_definitions(plume_effects_tests PRIVATE

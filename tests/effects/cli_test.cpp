@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "effects/world.hpp"
+#include "tests/effects/plume_program.hpp"
 
 namespace plume {
 namespace {
@@ -22,20 +23,6 @@ namespace fs = std::filesystem;
 const std::string kRain = PLUME_SCENES_DIR "/rain.json";
 const std::string kPendulum = PLUME_SCENES_DIR "/pendulum.json";
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 std::vector<std::string> fields_of(const std::string& line) {
   std::vector<std::string> fields;
   std::istringstream in(line);
@@ -43,54 +30,17 @@ std::vector<std::string> fields_of(const std::string& line) {
   return fields;
 }
 
-class EffectsCli : public testing::Test {
- protected:
-  struct Run {
-    int status = -1;
-    std::string out;
-    std::string err;
-  };
-
-  void SetUp() override {
-    const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("plume-cli-" + std::to_string(getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "work");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs plume with `args` (shell words) and collects its exit status and output.
-  Run plume(const std::string& args) const {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command = std::string("'") + PLUME_EXECUTABLE + "' " + args + " >'" + out.string() + "' 2>'" +
-                                err.string() + "'";
-    const int raw = std::system(command.c_str());
-    Run run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = read_file(out);
-    run.err = read_file(err);
-    return run;
-  }
-
-  // The files in the work folder, by name.
-  std::vector<std::string> work_files() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_ / "work")) names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
-  std::string work(const std::string& name) const { return (dir_ / "work" / name).string(); }
-
-  fs::path dir_;
-};
+using testing_support::lines_of;
+using testing_support::read_file;
+using testing_support::ProgramRun;
+using EffectsCli = testing_support::PlumeProgram;
 
 TEST_F(EffectsCli, VersionAndHelp) {
-  const Run version = plume("--version");
+  const ProgramRun version = plume("--version");
   EXPECT_EQ(version.status, 0);
   EXPECT_TRUE(std::regex_match(version.out, std::regex("plume [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << version.out;
   for (const char* help : {"--help", "help", "simulate --help"}) {
-    const Run run = plume(help);
+    const ProgramRun run = plume(help);
     EXPECT_EQ(run.status, 0) << help;
     EXPECT_NE(run.out.find("Usage: plume simulate SCENE [options]"), std::string::npos) << help;
     EXPECT_NE(run.out.find("--dump-every K"), std::string::npos) << help;
@@ -99,12 +49,12 @@ TEST_F(EffectsCli, VersionAndHelp) {
 }
 
 TEST_F(EffectsCli, HashIsOneLineAndTheSameForEveryThreadCount) {
-  const Run one = plume("simulate '" + kRain + "' --hash --threads 1");
+  const ProgramRun one = plume("simulate '" + kRain + "' --hash --threads 1");
   EXPECT_EQ(one.status, 0) << one.err;
   EXPECT_EQ(one.err, "");
   EXPECT_TRUE(std::regex_match(one.out, std::regex("state-hash: [0-9a-f]{16}\n"))) << one.out;
   EXPECT_EQ(plume("simulate --threads=2 --hash '" + kRain + "'").out, one.out);
-  const Run four = plume("simulate '" + kRain + "' --hash --threads 4");
+  const ProgramRun four = plume("simulate '" + kRain + "' --hash --threads 4");
   EXPECT_EQ(four.out, one.out);
   EXPECT_EQ(four.err, "");  // more threads than cores is honoured without complaint
   EXPECT_EQ(plume("simulate '" + kRain + "' --hash --threads 0").out, one.out);
@@ -116,7 +66,7 @@ TEST_F(EffectsCli, HashIsOneLineAndTheSameForEveryThreadCount) {
 }
 
 TEST_F(EffectsCli, OptionsOverrideTheScene) {
-  const Run run = plume("simulate '" + kPendulum + "' --hash --steps 30 --dt 0.002 --integrator rk4");
+  const ProgramRun run = plume("simulate '" + kPendulum + "' --hash --steps 30 --dt 0.002 --integrator rk4");
   ASSERT_EQ(run.status, 0) << run.err;
   Scene scene = load_scene(kPendulum);
   scene.dt = 0.002;
@@ -125,12 +75,12 @@ TEST_F(EffectsCli, OptionsOverrideTheScene) {
   for (int i = 0; i < 30; ++i) world.step();
   EXPECT_EQ(run.out, "state-hash: " + world.state_hash() + "\n");
 
-  const Run initial = plume("simulate '" + kPendulum + "' --hash --steps 0");
+  const ProgramRun initial = plume("simulate '" + kPendulum + "' --hash --steps 0");
   EXPECT_EQ(initial.out, "state-hash: " + World(load_scene(kPendulum), {}).state_hash() + "\n");
 }
 
 TEST_F(EffectsCli, SummaryWithoutHashOrDump) {
-  const Run run = plume("simulate '" + kRain + "' --steps 12");
+  const ProgramRun run = plume("simulate '" + kRain + "' --steps 12");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("effects    1 (rain: 10000)\n"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("particles  10000\n"), std::string::npos) << run.out;
@@ -140,7 +90,7 @@ TEST_F(EffectsCli, SummaryWithoutHashOrDump) {
 }
 
 TEST_F(EffectsCli, DumpWritesTheFinalStateInSerialOrder) {
-  const Run run = plume("simulate '" + kRain + "' --steps 10 --dump '" + work("rain.csv") + "'");
+  const ProgramRun run = plume("simulate '" + kRain + "' --steps 10 --dump '" + work("rain.csv") + "'");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out, "");
   EXPECT_EQ(work_files(), std::vector<std::string>{"rain.csv"});  // no temporary left behind
@@ -150,7 +100,7 @@ TEST_F(EffectsCli, DumpWritesTheFinalStateInSerialOrder) {
 
   World world(load_scene(kRain), {});
   for (int i = 0; i < 10; ++i) world.step();
-  const ParticlePool& pool = world.effects()[0].system.pool();
+  const ParticlePool& pool = world.effects()[0].system()->pool();
   for (std::size_t row : {std::size_t{1}, std::size_t{5000}, std::size_t{10000}}) {
     const std::vector<std::string> f = fields_of(lines[row]);
     ASSERT_EQ(f.size(), 10u) << lines[row];
@@ -167,7 +117,7 @@ TEST_F(EffectsCli, DumpWritesTheFinalStateInSerialOrder) {
 }
 
 TEST_F(EffectsCli, DumpEveryWritesPeriodicStatesAndTheLast) {
-  const Run run = plume("simulate '" + kPendulum + "' --steps 250 --dump-every 100 --dump '" + work("p.csv") + "'");
+  const ProgramRun run = plume("simulate '" + kPendulum + "' --steps 250 --dump-every 100 --dump '" + work("p.csv") + "'");
   ASSERT_EQ(run.status, 0) << run.err;
   std::vector<std::string> steps;
   const std::vector<std::string> lines = lines_of(read_file(work("p.csv")));
@@ -185,7 +135,7 @@ TEST_F(EffectsCli, DumpEveryWritesPeriodicStatesAndTheLast) {
 
 TEST_F(EffectsCli, DumpIntoAMissingFolderFailsAndLeavesNothing) {
   const std::string target = work("missing/out.csv");
-  const Run run = plume("simulate '" + kRain + "' --dump '" + target + "'");
+  const ProgramRun run = plume("simulate '" + kRain + "' --dump '" + target + "'");
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.err, "plume: cannot write \"" + target + "\": No such file or directory\n");
   EXPECT_TRUE(work_files().empty());
@@ -194,7 +144,7 @@ TEST_F(EffectsCli, DumpIntoAMissingFolderFailsAndLeavesNothing) {
 TEST_F(EffectsCli, FailedDumpKeepsWhatWasThere) {
   // A folder in the way of the final rename: the run fails after writing everything.
   fs::create_directory(work("taken.csv"));
-  const Run run = plume("simulate '" + kPendulum + "' --steps 5 --dump '" + work("taken.csv") + "'");
+  const ProgramRun run = plume("simulate '" + kPendulum + "' --steps 5 --dump '" + work("taken.csv") + "'");
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.err.rfind("plume: cannot write \"" + work("taken.csv") + "\": ", 0), 0u) << run.err;
   EXPECT_EQ(work_files(), std::vector<std::string>{"taken.csv"});  // the temporary is gone
@@ -233,7 +183,7 @@ TEST_F(EffectsCli, BadUsageExitsWithTwoAndOneLine) {
        "plume: cannot read scene file \"no-such-scene.json\": No such file or directory\n"},
   };
   for (const Case& c : cases) {
-    const Run run = plume(c.args);
+    const ProgramRun run = plume(c.args);
     EXPECT_EQ(run.status, 2) << c.args;
     EXPECT_EQ(run.err, c.err) << c.args;
     EXPECT_EQ(run.out, "") << c.args;
@@ -242,13 +192,13 @@ TEST_F(EffectsCli, BadUsageExitsWithTwoAndOneLine) {
 
 TEST_F(EffectsCli, SceneErrorsExitWithTwo) {
   std::ofstream(work("bad.json")) << "{\n  \"effects\": [{\"type\": \"particles\", \"generate\": {\"count\": -5}}]\n}\n";
-  const Run run = plume("simulate '" + work("bad.json") + "' --hash");
+  const ProgramRun run = plume("simulate '" + work("bad.json") + "' --hash");
   EXPECT_EQ(run.status, 2);
   EXPECT_EQ(run.err, "plume: " + work("bad.json") + ": /effects/0/generate/count: expected a positive integer, got -5\n");
   EXPECT_EQ(run.out, "");
 
   std::ofstream(work("broken.json")) << "{\"dt\": 0.1,,}";
-  const Run broken = plume("simulate '" + work("broken.json") + "'");
+  const ProgramRun broken = plume("simulate '" + work("broken.json") + "'");
   EXPECT_EQ(broken.status, 2);
   EXPECT_EQ(broken.err.rfind("plume: " + work("broken.json") + ":1:12: malformed JSON: ", 0), 0u) << broken.err;
 }

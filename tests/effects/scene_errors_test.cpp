@@ -1,7 +1,6 @@
 // Every class of scene error names the file and the JSON path of the culprit.
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <string>
 
 #include "effects/scene.hpp"
@@ -39,8 +38,9 @@ TEST(EffectsSceneErrors, UnknownKeySuggestsTheNearestValidKey) {
 }
 
 TEST(EffectsSceneErrors, UnknownKeyFarFromAnyListsTheValidKeys) {
-  EXPECT_EQ(error_of(R"({"camera": {}})"),
-            "rain.json: /camera: unknown key (valid keys: dt, integrator, seed, threads, steps, forces, planes, effects)");
+  EXPECT_EQ(error_of(R"({"lights": {}})"),
+            "rain.json: /lights: unknown key (valid keys: dt, substeps, fps, steps, duration, integrator, seed, threads, "
+            "camera, forces, planes, effects)");
   EXPECT_EQ(effect_error(R"("particles": [{"colour": 1}])"),
             "rain.json: /effects/1/particles/0/colour: unknown key (valid keys: x, v, mass)");
 }
@@ -95,13 +95,13 @@ TEST(EffectsSceneErrors, HugeNumberIsNotAFiniteNumber) {
 
 TEST(EffectsSceneErrors, UnknownNames) {
   EXPECT_EQ(error_of(R"({"effects": [{"type": "smok"}]})"),
-            "rain.json: /effects/0/type: unknown effect type \"smok\" (valid: particles)");
+            "rain.json: /effects/0/type: unknown effect type \"smok\" (did you mean \"smoke\"?)");
   EXPECT_EQ(error_of(R"({"integrator": "rk5"})"),
             "rain.json: /integrator: unknown integrator \"rk5\" (valid: euler, midpoint, rk4, symplectic_euler, verlet)");
   EXPECT_EQ(error_of(R"({"forces": [{"type": "gravty"}]})"),
-            "rain.json: /forces/0/type: unknown force type \"gravty\" (valid: gravity, drag, wind, vortex, attractor)");
+            "rain.json: /forces/0/type: unknown force type \"gravty\" (did you mean \"gravity\"?)");
   EXPECT_EQ(effect_error(R"("generate": {"layout": "w9"})"),
-            "rain.json: /effects/1/generate/layout: unknown layout \"w9\" (valid: w1)");
+            "rain.json: /effects/1/generate/layout: unknown layout \"w9\" (did you mean \"w1\"?)");
 }
 
 TEST(EffectsSceneErrors, MissingRequiredKeys) {
@@ -144,9 +144,10 @@ TEST(EffectsSceneErrors, EffectNamesAreUniquePlainWords) {
 
 TEST(EffectsSceneErrors, CountThatCannotFitNamesTheMemoryNeeded) {
   const std::string e = effect_error(R"("generate": {"count": 1000000000000})");
-  const std::regex expected(
-      R"(rain\.json: /effects/1/generate/count: 1000000000000 particles need ~ [0-9]+ GB, more than this machine's [0-9.]+ GB)");
-  EXPECT_TRUE(std::regex_match(e, expected)) << e;
+  const std::string prefix = "rain.json: /effects/1/generate/count: 1000000000000 particles need ~ ";
+  EXPECT_EQ(e.rfind(prefix, 0), 0u) << e;
+  EXPECT_NE(e.find(" GB, more than this machine's ", prefix.size()), std::string::npos) << e;
+  EXPECT_EQ(e.substr(e.size() - 3), " GB") << e;
 }
 
 TEST(EffectsSceneErrors, MissingFile) {

@@ -26,10 +26,10 @@ TEST(EffectsWorld, BuildsTheListedEffectsInOrder) {
       {"type": "particles", "name": "b", "generate": {"count": 5}},
       {"type": "particles", "name": "a", "particles": [{}, {}, {}]}]})", "w.json"));
   ASSERT_EQ(world.effects().size(), 2u);
-  EXPECT_EQ(world.effects()[0].name, "b");
-  EXPECT_EQ(world.effects()[0].system.pool().alive(), 5u);
-  EXPECT_EQ(world.effects()[1].name, "a");
-  EXPECT_EQ(world.effects()[1].system.pool().alive(), 3u);
+  EXPECT_EQ(world.effects()[0].name(), "b");
+  EXPECT_EQ(world.effects()[0].system()->pool().alive(), 5u);
+  EXPECT_EQ(world.effects()[1].name(), "a");
+  EXPECT_EQ(world.effects()[1].system()->pool().alive(), 3u);
   EXPECT_EQ(world.steps_taken(), 0u);
   EXPECT_EQ(world.time(), 0.0);
 }
@@ -40,13 +40,13 @@ TEST(EffectsWorld, StepAdvancesEveryEffectByTheSceneStep) {
   for (int i = 0; i < 25; ++i) world.step();
   EXPECT_EQ(world.steps_taken(), 25u);
   EXPECT_NEAR(world.time(), 0.25, 1e-12);
-  for (const Effect& e : world.effects()) EXPECT_EQ(e.system.time(), world.time());
+  for (const Effect& e : world.effects()) EXPECT_EQ(e.system()->time(), world.time());
 }
 
 TEST(EffectsWorld, MatchesAParticleSystemBuiltByHand) {
   const Scene scene = load_scene(PLUME_SCENES_DIR "/rain.json");
   ParticleSystem by_hand(PoolDescription{10000, ColumnGroup{}},
-                         ParticleModel{{Gravity{{0.0f, -9.81f, 0.0f}}, Drag{0.1f}}, {}, {Plane{}}});
+                         ParticleModel{{Gravity{{0.0f, -9.81f, 0.0f}}, Drag{0.1f}}, {}, {Plane{}}, {}});
   spawn_rain_block(by_hand.pool(), 10000);
   World world(scene, {.threads = 2});
   for (int i = 0; i < 60; ++i) {
@@ -86,10 +86,10 @@ TEST(EffectsWorld, SharedAndOwnForcesBothAct) {
                    "forces": [{"type": "gravity", "g": [1, 0, 0]}]},
                   {"type": "particles", "particles": [{"x": [0, 10, 0]}]}]})", "w.json"));
   world.step();
-  const ParticlePool& both = world.effects()[0].system.pool();
+  const ParticlePool& both = world.effects()[0].system()->pool();
   EXPECT_FLOAT_EQ(both.column(Attribute::vx)[0], 0.5f);
   EXPECT_FLOAT_EQ(both.column(Attribute::vy)[0], -1.0f);
-  const ParticlePool& shared_only = world.effects()[1].system.pool();
+  const ParticlePool& shared_only = world.effects()[1].system()->pool();
   EXPECT_EQ(shared_only.column(Attribute::vx)[0], 0.0f);
   EXPECT_FLOAT_EQ(shared_only.column(Attribute::vy)[0], -1.0f);
 }
@@ -100,15 +100,15 @@ TEST(EffectsWorld, SharedPlaneHoldsEveryEffect) {
                   {"type": "particles", "particles": [{"x": [5, 2, 0]}], "planes": [{"point": [0, 1, 0]}]}]})",
                           "w.json"));
   for (int i = 0; i < 480; ++i) world.step();
-  EXPECT_GE(world.effects()[0].system.pool().column(Attribute::py)[0], 0.0f);
-  EXPECT_GE(world.effects()[1].system.pool().column(Attribute::py)[0], 1.0f);  // its own plane, higher
+  EXPECT_GE(world.effects()[0].system()->pool().column(Attribute::py)[0], 0.0f);
+  EXPECT_GE(world.effects()[1].system()->pool().column(Attribute::py)[0], 1.0f);  // its own plane, higher
 }
 
 TEST(EffectsWorld, PinnedParticleStaysPut) {
   const Scene scene = load_scene(PLUME_SCENES_DIR "/pendulum.json");
   World world(scene, {.threads = 2});
   for (int i = 0; i < 200; ++i) world.step();
-  const ParticlePool& chain = world.effects()[0].system.pool();
+  const ParticlePool& chain = world.effects()[0].system()->pool();
   EXPECT_EQ(chain.column(Attribute::px)[0], 0.0f);
   EXPECT_EQ(chain.column(Attribute::py)[0], 3.0f);
   EXPECT_LT(chain.column(Attribute::py)[5], 3.0f);  // the free end fell

@@ -2,6 +2,10 @@ plume_test_binary(plume_systems_tests
   particle_system_determinism_test.cpp
   particle_system_collision_test.cpp
   particle_system_dynamics_test.cpp
+  life_curve_test.cpp
+  life_cycle_test.cpp
   spring_mesh_generators_test.cpp
-  spring_implicit_euler_test.cpp)
+  spring_implicit_euler_test.cpp
+  reference_problems_test.cpp
+  accuracy_study_test.cpp)
 target_link_libraries(plume_systems_tests PRIVATE plume::systems plume::emitters)

@@ -1,0 +1,70 @@
+#include "effects/cli/check_command.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "effects/cli/report_format.hpp"
+#include "effects/effect_builder.hpp"
+#include "effects/particle_budget.hpp"
+#include "effects/preset_catalogue.hpp"
+#include "effects/scene.hpp"
+
+namespace plume::cli {
+namespace {
+
+std::string vec(const Vec3f& v) {
+  char text[96];
+  std::snprintf(text, sizeof text, "[%g, %g, %g]", v.x(), v.y(), v.z());
+  return text;
+}
+
+std::string window(const EffectPlacement& p) {
+  char text[96];
+  if (std::isinf(p.end)) {
+    std::snprintf(text, sizeof text, "from %g s on", p.start);
+  } else {
+    std::snprintf(text, sizeof text, "from %g s to %g s", p.start, p.end);
+  }
+  return text;
+}
+
+}  // namespace
+
+void check(const CheckOptions& options, std::FILE* out) {
+  const Scene scene = load_scene(options.scene);
+  const SceneContext context{scene.forces, scene.planes, scene.dt, scene.seed};
+  std::fprintf(out, "scene      %s: valid\n", options.scene.c_str());
+  std::fprintf(out, "steps      %llu of %.6g s (%.6g s), %s, seed %llu, %g fps\n",
+               static_cast<unsigned long long>(scene.steps), scene.dt, static_cast<double>(scene.steps) * scene.dt,
+               std::string(name(scene.integrator)).c_str(), static_cast<unsigned long long>(scene.seed), scene.fps);
+  const Camera& c = scene.camera;
+  std::fprintf(out, "camera     eye %s, target %s, up %s, fov %g\n", vec(c.eye).c_str(), vec(c.target).c_str(),
+               vec(c.up).c_str(), c.fov_degrees);
+  std::fprintf(out, "shared     %zu forces, %zu planes\n", scene.forces.size(), scene.planes.size());
+  std::fprintf(out, "effects    %zu\n", scene.effects.size());
+  for (const EffectDescription& description : scene.effects) {
+    const Effect effect = build_effect(description, context);
+    std::fprintf(out, "\n%s (%s)", effect.name().c_str(), effect.type().c_str());
+    if (effect.type() != "particles") {
+      std::fprintf(out, " at %s, %s, blend %s", vec(effect.placement().position).c_str(),
+                   window(effect.placement()).c_str(), std::string(name(effect.blend())).c_str());
+    }
+    std::fprintf(out, "\n");
+    for (const EffectLayer& layer : effect.layers()) {
+      // A particles effect is spawned already; a preset's pools exist only as blueprints.
+      const ParticleSystem* system = layer.system ? &*layer.system : nullptr;
+      const std::size_t capacity = system ? system->pool().capacity() : layer.blueprint.pool.capacity;
+      const std::size_t bytes = system ? system->pool().bytes()
+                                       : static_cast<std::size_t>(pool_bytes_per_particle(layer.blueprint.pool.groups) *
+                                                                  static_cast<double>(capacity));
+      const ParticleModel& model = system ? system->model() : layer.blueprint.model;
+      std::fprintf(out, "  pool %-9s %zu particles, %s, %zu forces, %zu planes\n", layer.blueprint.name.c_str(),
+                   capacity, megabytes(bytes).c_str(), model.forces.size(), model.planes.size());
+    }
+    for (const ParameterValue& p : parameter_values(description)) {
+      std::fprintf(out, "  %-22s %s\n", std::string(p.name).c_str(), p.value.dump().c_str());
+    }
+  }
+}
+
+}  // namespace plume::cli

@@ -1,0 +1,94 @@
+#pragma once
+// Effect: one entry of a scene at run time, its layers' pools and how it steps them.
+//
+// A preset effect (smoke, fire, snow, fireworks) holds nothing until the step in which its
+// start falls: then each layer's pool is allocated at the capacity its blueprint chose,
+// once. Each step then runs, in a fixed order: every layer's particle step (integrate,
+// collide, age, compact; deaths recorded where a layer bursts them), the death bursts in
+// layer order, and the emitters for the part of the step inside [start, end). After end,
+// once every layer is empty, the pools are released and the effect costs nothing more.
+//
+// A "particles" effect is a fixed set built with the scene and stepped until the end.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/integrator.hpp"
+#include "effects/blend_mode.hpp"
+#include "effects/effect_placement.hpp"
+#include "effects/layer_blueprint.hpp"
+#include "systems/particle_system.hpp"
+#include "systems/step_timings.hpp"
+
+namespace plume {
+
+// One layer at run time: its blueprint, its emitter's clock, and its system while allocated.
+struct EffectLayer {
+  LayerBlueprint blueprint;
+  std::uint64_t seed = 0;  // the layer's random stream
+  std::optional<EmissionSchedule> schedule;
+  std::optional<ParticleSystem> system;
+};
+
+class Effect {
+ public:
+  enum class Stage { waiting, running, finished };
+
+  // A preset effect; nothing is allocated until its start. `seed` keys its random numbers.
+  Effect(std::string name, std::string type, BlendMode blend, EffectPlacement placement,
+         std::vector<LayerBlueprint> layers, std::uint64_t seed);
+  // A fixed set of particles, already spawned: running from the start, never finishing.
+  Effect(std::string name, ParticleSystem system);
+
+  // Steps the effect over scene time [t, t + dt).
+  void step(Integrator method, double t, double dt);
+  // Measure per-phase timings of every layer (from now on, and for pools allocated later).
+  void measure_phases(bool on);
+
+  [[nodiscard]] const std::string& name() const noexcept { return name_; }
+  [[nodiscard]] const std::string& type() const noexcept { return type_; }
+  [[nodiscard]] BlendMode blend() const noexcept { return blend_; }
+  [[nodiscard]] const EffectPlacement& placement() const noexcept { return placement_; }
+  [[nodiscard]] Stage stage() const noexcept { return stage_; }
+  [[nodiscard]] std::span<const EffectLayer> layers() const noexcept { return layers_; }
+  // Layer i's system, or null while it holds no pool.
+  [[nodiscard]] const ParticleSystem* system(std::size_t layer = 0) const noexcept {
+    return layers_[layer].system ? &*layers_[layer].system : nullptr;
+  }
+
+  [[nodiscard]] std::size_t alive() const noexcept;      // live particles over all layers
+  [[nodiscard]] std::size_t peak_alive() const noexcept { return peak_alive_; }  // most after any step
+  [[nodiscard]] std::size_t bytes() const noexcept;      // bytes the allocated pools hold
+  [[nodiscard]] std::uint64_t spawned() const noexcept { return spawned_; }
+  // Spawns dropped because a pool was full (the overflow policy: new particles are dropped,
+  // the living are never displaced), over the effect's whole run.
+  [[nodiscard]] std::uint64_t overflowed() const noexcept;
+  [[nodiscard]] std::uint64_t particle_steps() const noexcept;  // particles stepped, all layers
+  [[nodiscard]] StepTimings timings() const noexcept;            // the layers' phases, summed
+  [[nodiscard]] double emit_seconds() const noexcept { return emit_seconds_; }
+
+ private:
+  void allocate(double t);
+  void emit(double t, double dt);
+  void release();
+
+  std::string name_;
+  std::string type_;
+  BlendMode blend_ = BlendMode::alpha;
+  EffectPlacement placement_;
+  std::vector<EffectLayer> layers_;
+  Stage stage_ = Stage::waiting;
+  bool measuring_ = false;
+  std::uint64_t spawned_ = 0;
+  std::size_t peak_alive_ = 0;
+  // What released pools had counted, so totals survive the release.
+  std::uint64_t released_overflow_ = 0;
+  std::uint64_t released_particle_steps_ = 0;
+  StepTimings released_timings_;
+  double emit_seconds_ = 0.0;
+};
+
+}  // namespace plume

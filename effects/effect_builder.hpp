@@ -1,0 +1,25 @@
+#pragma once
+// Turns a scene's effect description into the run-time Effect: a "particles" effect is
+// spawned at once; a preset lays out its layers (nothing allocated until its start).
+#include <cstdint>
+#include <span>
+
+#include "core/forces/force_field.hpp"
+#include "core/plane_collider.hpp"
+#include "effects/effect.hpp"
+#include "effects/effect_description.hpp"
+
+namespace plume {
+
+struct SceneContext {
+  std::span<const ForceField> forces;  // the scene's, acting on every effect first
+  std::span<const Plane> planes;       // the scene's, colliding with every effect first
+  double dt = 1.0 / 240.0;
+  std::uint64_t seed = 1;
+};
+
+// The effect's random numbers are keyed by the scene's seed and the effect's name, so an
+// effect draws the same particles whatever other effects the scene lists.
+Effect build_effect(const EffectDescription& description, const SceneContext& scene);
+
+}  // namespace plume

@@ -1,0 +1,37 @@
+#pragma once
+// One pool of a preset effect, as the preset describes it before anything is allocated: its
+// columns and capacity, what acts on it, and what fills it (an emitter, and the pool that
+// its deaths burst into). Fireworks have two layers, rockets bursting into sparks; smoke,
+// fire and snow one each.
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "core/forces/force_field.hpp"
+#include "core/particle_pool.hpp"
+#include "core/plane_collider.hpp"
+#include "emitters/death_burst.hpp"
+#include "emitters/emitter.hpp"
+#include "systems/particle_model.hpp"
+
+namespace plume {
+
+struct LayerBlueprint {
+  std::string name;  // "sparks"
+  PoolDescription pool;
+  ParticleModel model;
+  std::optional<Emitter> emitter;
+  std::optional<DeathBurst> death_burst;  // each death bursts into layer burst_target
+  std::size_t burst_target = 0;
+};
+
+// What a preset needs from the scene to lay out its layers.
+struct BlueprintContext {
+  std::span<const ForceField> shared_forces;  // act before the preset's own
+  std::span<const Plane> shared_planes;       // collide before the preset's own
+  double dt = 1.0 / 240.0;                    // the step pools are sized for
+  std::uint32_t noise_seed = 1;               // for the effect's turbulence
+};
+
+}  // namespace plume
