@@ -1,7 +1,22 @@
 add_executable(plume_bench
   main.cpp
   accuracy_peers_bench.cpp
+  w1_peers_bench.cpp
   w1_rain_bench.cpp
-  w2_fireworks_bench.cpp)
-target_link_libraries(plume_bench PRIVATE plume::effects benchmark::benchmark)
+  w2_fireworks_bench.cpp
+  w3_curl_bench.cpp
+  w4_cloth_bench.cpp
+  w6_render_bench.cpp)
+# plume_osmesa: W6's bare draw calls OpenGL itself.
+target_link_libraries(plume_bench PRIVATE plume::effects benchmark::benchmark plume_osmesa)
 set_target_properties(plume_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The largest stable step of each integrator on W4, and what a simulated second costs there.
+add_executable(plume_w4_stability w4_stability.cpp)
+target_link_libraries(plume_w4_stability PRIVATE plume::systems)
+set_target_properties(plume_w4_stability PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# W1/euler throughput against N, drawn from plume_bench's JSON report (bench/README.md).
+add_executable(plume_throughput_plot throughput_plot.cpp)
+target_link_libraries(plume_throughput_plot PRIVATE nlohmann_json::nlohmann_json plume::options)
+set_target_properties(plume_throughput_plot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

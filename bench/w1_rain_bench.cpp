@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstddef>
+#include <cstdint>
 
 #include "bench/bench_arena.hpp"
 #include "core/parallel.hpp"
@@ -33,9 +34,14 @@ ParticleModel w1_model() {
 // Bytes of particle state a step must read and write at least: six floats in, six out.
 constexpr double kStateBytesPerParticle = 2 * 6 * sizeof(float);
 
-void set_counters(benchmark::State& state, std::size_t n) {
+// items_per_second is particles stepped per second; bytes_per_second the state traffic
+// at the bound (kStateBytesPerParticle); pool_bytes_per_particle what the pool's column set
+// holds for each particle (position, velocity, inverse mass, serial).
+void set_counters(benchmark::State& state, std::size_t n, const ParticlePool& pool) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
   state.SetBytesProcessed(static_cast<std::int64_t>(static_cast<double>(state.iterations() * n) * kStateBytesPerParticle));
+  state.counters["pool_bytes_per_particle"] =
+      static_cast<double>(pool.bytes()) / static_cast<double>(pool.capacity());
 }
 
 void w1_engine(benchmark::State& state, Integrator method) {
@@ -47,7 +53,7 @@ void w1_engine(benchmark::State& state, Integrator method) {
     arena().execute([&] { system.step(method, kStep); });
   }
   benchmark::DoNotOptimize(system.pool().column(Attribute::py));
-  set_counters(state, n);
+  set_counters(state, n, system.pool());
 }
 
 void w1_ideal(benchmark::State& state) {
@@ -85,7 +91,7 @@ void w1_ideal(benchmark::State& state) {
   arena().execute(step);
   for (auto _ : state) arena().execute(step);
   benchmark::DoNotOptimize(y);
-  set_counters(state, n);
+  set_counters(state, n, pool);
 }
 
 void register_w1() {
@@ -93,7 +99,12 @@ void register_w1() {
     b->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
   };
   sizes(benchmark::RegisterBenchmark("W1/ideal", w1_ideal));
-  for (Integrator method : {Integrator::euler, Integrator::symplectic_euler, Integrator::midpoint, Integrator::rk4}) {
+  // Euler over three decades of pool sizes, for throughput against N: from pools that fit
+  // in cache to pools ten times the headline.
+  auto* euler = benchmark::RegisterBenchmark("W1/euler", w1_engine, Integrator::euler);
+  for (std::int64_t n : {10'000, 30'000, 100'000, 300'000, 1'000'000, 3'000'000, 10'000'000}) euler->Arg(n);
+  euler->Unit(benchmark::kMillisecond)->UseRealTime();
+  for (Integrator method : {Integrator::symplectic_euler, Integrator::midpoint, Integrator::rk4}) {
     sizes(benchmark::RegisterBenchmark(("W1/" + std::string(name(method))).c_str(), w1_engine, method));
   }
 }

@@ -22,8 +22,9 @@ enum class Integrator { euler, midpoint, rk4, symplectic_euler, verlet, implicit
 inline constexpr std::array<Integrator, 5> kIntegrators = {
     Integrator::euler, Integrator::midpoint, Integrator::rk4, Integrator::symplectic_euler,
     Integrator::verlet};
-// Every integrator Plume names: those above and implicit Euler, which needs a system whose
-// state is an Eigen vector of doubles (EigenStateSystem), such as the reference problems.
+// Every integrator Plume names: those above and implicit Euler, which step() takes for a
+// system whose state is an Eigen vector of doubles (EigenStateSystem), such as the
+// reference problems; ParticleSystem::step takes it for particle pools.
 inline constexpr std::array<Integrator, 6> kAllIntegrators = {
     Integrator::euler, Integrator::midpoint, Integrator::rk4, Integrator::symplectic_euler,
     Integrator::verlet, Integrator::implicit_euler};
@@ -47,11 +48,11 @@ inline std::optional<Integrator> parse_integrator(std::string_view text) {
   return std::nullopt;
 }
 
-// "euler, midpoint, rk4, ...": the integrators every system takes, for messages that list
-// a particle scene's valid choices.
+// "euler, midpoint, rk4, ...": every integrator by name, for messages that list a scene's
+// valid choices (a ParticleSystem takes all of them).
 inline std::string integrator_names() {
   std::string out;
-  for (Integrator m : kIntegrators) {
+  for (Integrator m : kAllIntegrators) {
     if (!out.empty()) out += ", ";
     out += name(m);
   }
@@ -88,7 +89,7 @@ void step(S& sys, double h, SolverWorkspace<typename S::State>& w) {
     } else {
       throw std::invalid_argument(
           "implicit_euler needs a system whose state is an Eigen vector of doubles (the reference problems "
-          "of plume accuracy); particle pools step with euler, midpoint, rk4, symplectic_euler or verlet");
+          "of plume accuracy); a ParticleSystem steps its pool with its own linearised implicit Euler");
     }
   }
 }

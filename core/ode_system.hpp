@@ -33,4 +33,13 @@ concept OdeSystem = requires(S& s, const S& cs, typename S::State& x,
 template <class S>
 concept SecondOrderSystem = OdeSystem<S> && S::second_order;
 
+// A system whose current state already sits in memory as a State (a particle pool's
+// columns) may hand it out: a solver that needs no copy of the step's start (Euler,
+// symplectic Euler) then updates it in place, instead of a get_state copy out and a
+// set_state copy back that would double the step's traffic.
+template <class S>
+concept InPlaceSystem = OdeSystem<S> && requires(S& s) {
+  { s.state() } -> std::same_as<typename S::State&>;
+};
+
 }  // namespace plume

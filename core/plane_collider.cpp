@@ -26,6 +26,9 @@ void classify_kernel(const Plane& plane, std::size_t n, const float* __restrict 
   }
 }
 
+// Particles are tested for contact a group at a time: 16 floats are four SSE vectors.
+constexpr std::size_t kGroup = 16;
+
 // Frictionless planes get their own instance, without the square root and the division.
 template <bool kFriction>
 unsigned collide_kernel(const Plane& plane, std::size_t n, const std::uint32_t* __restrict contact,
@@ -36,41 +39,52 @@ unsigned collide_kernel(const Plane& plane, std::size_t n, const std::uint32_t* 
   const float eps = plane.epsilon;
   const float restitution = plane.restitution;
   [[maybe_unused]] const float mu = plane.friction;
+  const auto distance = [&](std::size_t i) { return (x[i] - px) * nx + (y[i] - py) * ny + (z[i] - pz) * nz; };
   unsigned touched = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const float xi = x[i], yi = y[i], zi = z[i];
-    const float d = (xi - px) * nx + (yi - py) * ny + (zi - pz) * nz;
-    const std::uint32_t c = contact[i];
-    const std::uint32_t near = (c & kInFront) & (d < eps ? 1u : 0u);
-    touched += near;
-    // Behind the plane: project back onto it (stores stay unconditional, or the loop would
-    // need masked stores).
-    const std::uint32_t behind = near & (d < 0.0f ? 1u : 0u);
-    const float on_x = xi - d * nx, on_y = yi - d * ny, on_z = zi - d * nz;
-    x[i] = behind ? on_x : xi;
-    y[i] = behind ? on_y : yi;
-    z[i] = behind ? on_z : zi;
-
-    const float vx = vxs[i], vy = vys[i], vz = vzs[i];
-    const float vn = vx * nx + vy * ny + vz * nz;
-    const float bounce = (c & kResting) != 0 ? 0.0f : restitution;
-    float tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
-    if constexpr (kFriction) {
-      // Coulomb: the tangential speed drops by at most mu times the normal impulse.
-      const float tangential = std::sqrt(tx * tx + ty * ty + tz * tz);
-      const float impulse = (1.0f + bounce) * -vn;
-      const float slowed = 1.0f - mu * impulse / std::max(tangential, 1e-30f);
-      const float keep = tangential > mu * impulse ? slowed : 0.0f;
-      tx *= keep;
-      ty *= keep;
-      tz *= keep;
+  for (std::size_t group = 0; group < n; group += kGroup) {
+    const std::size_t group_end = std::min(n, group + kGroup);
+    // Most groups have no particle near the plane: a vectorised test of the whole group
+    // skips them, and their stores, at the cost of computing d twice where one is near.
+    std::uint32_t any_near = 0;
+    for (std::size_t i = group; i < group_end; ++i) {
+      any_near |= (contact[i] & kInFront) & (distance(i) < eps ? 1u : 0u);
     }
-    // V' = V_T - k_r V_N
-    const float rx = tx - bounce * vn * nx, ry = ty - bounce * vn * ny, rz = tz - bounce * vn * nz;
-    const std::uint32_t respond = near & (vn < 0.0f ? 1u : 0u);
-    vxs[i] = respond ? rx : vx;
-    vys[i] = respond ? ry : vy;
-    vzs[i] = respond ? rz : vz;
+    if (any_near == 0) continue;
+    for (std::size_t i = group; i < group_end; ++i) {
+      const float xi = x[i], yi = y[i], zi = z[i];
+      const float d = distance(i);
+      const std::uint32_t c = contact[i];
+      const std::uint32_t near = (c & kInFront) & (d < eps ? 1u : 0u);
+      touched += near;
+      // Behind the plane: project back onto it (stores stay unconditional, or the loop would
+      // need masked stores).
+      const std::uint32_t behind = near & (d < 0.0f ? 1u : 0u);
+      const float on_x = xi - d * nx, on_y = yi - d * ny, on_z = zi - d * nz;
+      x[i] = behind ? on_x : xi;
+      y[i] = behind ? on_y : yi;
+      z[i] = behind ? on_z : zi;
+
+      const float vx = vxs[i], vy = vys[i], vz = vzs[i];
+      const float vn = vx * nx + vy * ny + vz * nz;
+      const float bounce = (c & kResting) != 0 ? 0.0f : restitution;
+      float tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
+      if constexpr (kFriction) {
+        // Coulomb: the tangential speed drops by at most mu times the normal impulse.
+        const float tangential = std::sqrt(tx * tx + ty * ty + tz * tz);
+        const float impulse = (1.0f + bounce) * -vn;
+        const float slowed = 1.0f - mu * impulse / std::max(tangential, 1e-30f);
+        const float keep = tangential > mu * impulse ? slowed : 0.0f;
+        tx *= keep;
+        ty *= keep;
+        tz *= keep;
+      }
+      // V' = V_T - k_r V_N
+      const float rx = tx - bounce * vn * nx, ry = ty - bounce * vn * ny, rz = tz - bounce * vn * nz;
+      const std::uint32_t respond = near & (vn < 0.0f ? 1u : 0u);
+      vxs[i] = respond ? rx : vx;
+      vys[i] = respond ? ry : vy;
+      vzs[i] = respond ? rz : vz;
+    }
   }
   return touched;
 }

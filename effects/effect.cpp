@@ -23,9 +23,10 @@ Effect::Effect(std::string name, std::string type, BlendMode blend, EffectPlacem
   }
 }
 
-Effect::Effect(std::string name, ParticleSystem system) : name_(std::move(name)), type_("particles") {
+Effect::Effect(std::string name, std::string type, EffectPlacement placement, ParticleSystem system)
+    : name_(std::move(name)), type_(std::move(type)), placement_(placement) {
   EffectLayer layer;
-  layer.blueprint.name = "particles";
+  layer.blueprint.name = type_;
   layer.system.emplace(std::move(system));
   layers_.push_back(std::move(layer));
   peak_alive_ = alive();

@@ -8,7 +8,8 @@
 // layer order, and the emitters for the part of the step inside [start, end). After end,
 // once every layer is empty, the pools are released and the effect costs nothing more.
 //
-// A "particles" effect is a fixed set built with the scene and stepped until the end.
+// A "particles", "cloth" or "jello" effect is a fixed set built with the scene and stepped
+// until the end.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -40,8 +41,9 @@ class Effect {
   // A preset effect; nothing is allocated until its start. `seed` keys its random numbers.
   Effect(std::string name, std::string type, BlendMode blend, EffectPlacement placement,
          std::vector<LayerBlueprint> layers, std::uint64_t seed);
-  // A fixed set of particles, already spawned: running from the start, never finishing.
-  Effect(std::string name, ParticleSystem system);
+  // A fixed set of particles ("particles", "cloth", "jello"), already spawned where
+  // `placement` put it: running from the start, never finishing.
+  Effect(std::string name, std::string type, EffectPlacement placement, ParticleSystem system);
 
   // Steps the effect over scene time [t, t + dt).
   void step(Integrator method, double t, double dt);

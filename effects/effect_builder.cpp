@@ -30,7 +30,13 @@ Effect build_effect(const EffectDescription& d, const SceneContext& scene) {
     std::uint64_t seed;
 
     Effect operator()(const ParticlesEffect& e) const {
-      return Effect(d.name, build_system(e, scene.forces, scene.planes));
+      return Effect(d.name, d.type, d.placement, build_system(e, scene.forces, scene.planes));
+    }
+    Effect operator()(const ClothEffect& e) const {
+      return Effect(d.name, d.type, d.placement, build_cloth_system(e, d.placement, scene.forces, scene.planes));
+    }
+    Effect operator()(const JelloEffect& e) const {
+      return Effect(d.name, d.type, d.placement, build_jello_system(e, d.placement, scene.forces, scene.planes));
     }
     Effect operator()(const EmitterEffect& e) const {
       std::vector<LayerBlueprint> layers;

@@ -1,6 +1,6 @@
 #pragma once
-// Turns a scene's effect description into the run-time Effect: a "particles" effect is
-// spawned at once; a preset lays out its layers (nothing allocated until its start).
+// Turns a scene's effect description into the run-time Effect: a "particles", "cloth" or
+// "jello" effect is spawned at once; a preset lays out its layers (nothing allocated until its start).
 #include <cstdint>
 #include <span>
 

@@ -16,10 +16,19 @@ namespace {
 // The keys every preset entry takes before its parameters.
 constexpr std::array<std::string_view, 6> kPlacementKeys = {"type", "name", "position", "velocity", "start", "end"};
 
-EffectPlacement parse_placement(const JsonObject& o) {
+// Which placement keys an effect type takes.
+enum class Placed {
+  no,        // none: a "particles" effect says where each particle is
+  window,    // position, velocity, start and end: the presets' emitters
+  position,  // position and velocity only: cloth and jello, built with the scene
+};
+
+EffectPlacement parse_placement(const JsonObject& o, Placed placed) {
   EffectPlacement p;
+  if (placed == Placed::no) return p;
   p.position = o.get("position", p.position, &JsonNode::vec3);
   p.velocity = o.get("velocity", p.velocity, &JsonNode::vec3);
+  if (placed == Placed::position) return p;
   p.start = o.get("start", p.start, &JsonNode::non_negative_number);
   if (const auto end = o.find("end")) {
     p.end = end->number();
@@ -51,15 +60,17 @@ EffectKind parse_fireworks(const JsonObject& o) {
 
 struct EffectType {
   EffectKind (*parse)(const JsonObject&);
-  bool placed;  // takes position, velocity, start and end
+  Placed placed;
 };
 
-constexpr std::array<NamedChoice<EffectType>, 5> kEffectTypes = {{
-    {"particles", {[](const JsonObject& o) -> EffectKind { return parse_particles_effect(o); }, false}},
-    {"smoke", {parse_emitter_effect<EmitterPreset::smoke>, true}},
-    {"fire", {parse_emitter_effect<EmitterPreset::fire>, true}},
-    {"snow", {parse_emitter_effect<EmitterPreset::snow>, true}},
-    {"fireworks", {parse_fireworks, true}},
+constexpr std::array<NamedChoice<EffectType>, 7> kEffectTypes = {{
+    {"particles", {[](const JsonObject& o) -> EffectKind { return parse_particles_effect(o); }, Placed::no}},
+    {"smoke", {parse_emitter_effect<EmitterPreset::smoke>, Placed::window}},
+    {"fire", {parse_emitter_effect<EmitterPreset::fire>, Placed::window}},
+    {"snow", {parse_emitter_effect<EmitterPreset::snow>, Placed::window}},
+    {"fireworks", {parse_fireworks, Placed::window}},
+    {"cloth", {[](const JsonObject& o) -> EffectKind { return parse_cloth_effect(o); }, Placed::position}},
+    {"jello", {[](const JsonObject& o) -> EffectKind { return parse_jello_effect(o); }, Placed::position}},
 }};
 
 // Names end up in CSV dumps and in calls from a host that picks an effect by name, so
@@ -87,7 +98,7 @@ EffectDescription parse_effect(const JsonNode& node, std::size_t index) {
   const JsonNode type = o.at("type");
   const EffectType& kind = choose(type, "effect type", kEffectTypes);
   EffectDescription effect{type.string() + std::to_string(index), type.string(),
-                           kind.placed ? parse_placement(o) : EffectPlacement{}, kind.parse(o)};
+                           parse_placement(o, kind.placed), kind.parse(o)};
   if (const auto name = o.find("name")) {
     effect.name = name->string();
     if (!is_plain_name(effect.name)) {

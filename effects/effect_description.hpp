@@ -1,7 +1,8 @@
 #pragma once
 // One entry of a scene's "effects": its name, type, placement and what kind of effect it
 // is. Each kind is a description with its parser (particles_effect.hpp for "particles";
-// the presets' parameter tables for smoke, fire, snow and fireworks); the table of
+// the presets' parameter tables for smoke, fire, snow and fireworks; cloth_effect.hpp and
+// jello_effect.hpp for the spring-mass "cloth" and "jello"); the table of
 // effect_description.cpp maps type names to them.
 //
 // A preset entry takes the keys every preset takes, then any of its preset's parameters as
@@ -12,9 +13,11 @@
 #include <string>
 #include <variant>
 
+#include "effects/cloth_effect.hpp"
 #include "effects/effect_placement.hpp"
 #include "effects/emitter_effect.hpp"
 #include "effects/fireworks_preset.hpp"
+#include "effects/jello_effect.hpp"
 #include "effects/json_reader.hpp"
 #include "effects/particles_effect.hpp"
 
@@ -32,12 +35,12 @@ struct FireworksEffect {
   FireworksParameters parameters;
 };
 
-using EffectKind = std::variant<ParticlesEffect, EmitterEffect, FireworksEffect>;
+using EffectKind = std::variant<ParticlesEffect, EmitterEffect, FireworksEffect, ClothEffect, JelloEffect>;
 
 struct EffectDescription {
   std::string name;  // unique in its scene: letters, digits, '_', '-', '.'
-  std::string type;  // "particles", "smoke", "fire", "snow", "fireworks"
-  EffectPlacement placement;
+  std::string type;  // "particles", "smoke", "fire", "snow", "fireworks", "cloth", "jello"
+  EffectPlacement placement;  // presets: all of it; cloth and jello: position and velocity
   EffectKind kind;
 };
 

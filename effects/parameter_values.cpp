@@ -194,6 +194,21 @@ std::optional<float> optional_height(const JsonNode& node) {
   return node.real();
 }
 
+SpringParameters spring_parameters(const JsonNode& node) {
+  const JsonObject o = node.object({"ks", "kd"});
+  return {o.at("ks").non_negative_real(), o.at("kd").non_negative_real()};
+}
+
+std::vector<std::uint32_t> particle_indices(const JsonNode& node) {
+  std::vector<std::uint32_t> out;
+  for (const JsonNode& item : node.elements()) {
+    const std::uint64_t i = item.unsigned_integer();
+    if (i > 0xffffffffu) item.fail("expected a particle index below 2^32, got " + item.describe());
+    out.push_back(static_cast<std::uint32_t>(i));
+  }
+  return out;
+}
+
 std::uint64_t particle_budget(const JsonNode& node) {
   const std::uint64_t n = node.positive_integer();
   const ColumnGroup columns = ColumnGroup::life | ColumnGroup::colour | ColumnGroup::size;
@@ -262,6 +277,19 @@ nlohmann::ordered_json to_json_value(const std::vector<Vec3f>& p) {
 }
 
 nlohmann::ordered_json to_json_value(BlendMode m) { return std::string(name(m)); }
+
+nlohmann::ordered_json to_json_value(const SpringParameters& p) {
+  nlohmann::ordered_json o;
+  o["ks"] = shown(p.stiffness);
+  o["kd"] = shown(p.damping);
+  return o;
+}
+
+nlohmann::ordered_json to_json_value(const std::vector<std::uint32_t>& indices) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (std::uint32_t i : indices) a.push_back(i);
+  return a;
+}
 
 nlohmann::ordered_json to_json_value(const std::optional<float>& v) {
   return v ? to_json_value(*v) : nlohmann::ordered_json(nullptr);

@@ -9,6 +9,8 @@
 //   shapes       {"type": "point" | "sphere" | "box" | "disc" | "cone", ...}
 //   bursts       [{"time": t, "count": n}, ...]
 //   palettes     [[r, g, b], ...], at least one
+//   springs      {"ks": stiffness N/m, "kd": damping N s/m}, both >= 0
+//   indices      [i, ...], non-negative integers
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -21,6 +23,7 @@
 #include "emitters/float_range.hpp"
 #include "emitters/spawn_shape.hpp"
 #include "systems/life_curve.hpp"
+#include "systems/spring_mesh.hpp"
 
 namespace plume {
 
@@ -45,6 +48,8 @@ float particle_mass(const JsonNode& node);   // in [1e-30, 1e30], so 1/m and m g
 std::optional<float> optional_height(const JsonNode& node);  // null for none
 // A pool cap: a positive count that fits one effect and this machine's memory.
 std::uint64_t particle_budget(const JsonNode& node);
+SpringParameters spring_parameters(const JsonNode& node);
+std::vector<std::uint32_t> particle_indices(const JsonNode& node);
 
 nlohmann::ordered_json to_json_value(float v);
 nlohmann::ordered_json to_json_value(double v);
@@ -60,5 +65,7 @@ nlohmann::ordered_json to_json_value(const std::vector<Burst>& b);
 nlohmann::ordered_json to_json_value(const std::vector<Vec3f>& p);
 nlohmann::ordered_json to_json_value(BlendMode m);
 nlohmann::ordered_json to_json_value(const std::optional<float>& v);
+nlohmann::ordered_json to_json_value(const SpringParameters& p);
+nlohmann::ordered_json to_json_value(const std::vector<std::uint32_t>& indices);
 
 }  // namespace plume

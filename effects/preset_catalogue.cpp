@@ -18,6 +18,8 @@ struct Values {
   std::vector<ParameterValue> operator()(const FireworksEffect& e) const {
     return values(fireworks_parameters(), e.parameters);
   }
+  std::vector<ParameterValue> operator()(const ClothEffect& e) const { return values(cloth_parameters(), e.parameters); }
+  std::vector<ParameterValue> operator()(const JelloEffect& e) const { return values(jello_parameters(), e.parameters); }
 };
 
 }  // namespace
@@ -32,6 +34,10 @@ std::vector<PresetEntry> preset_catalogue() {
        values(emitter_effect_parameters(), preset_defaults(EmitterPreset::snow))},
       {"fireworks", "rockets that burst into shells of sparks falling under gravity and drag, fading",
        values(fireworks_parameters(), FireworksParameters{})},
+      {"cloth", "a spring-mass cloth hanging from pinned particles: stretch, shear and bend springs",
+       values(cloth_parameters(), ClothParameters{})},
+      {"jello", "a spring-mass cube with structural, shear and bend springs",
+       values(jello_parameters(), JelloParameters{})},
   };
 }
 

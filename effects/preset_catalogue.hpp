@@ -21,7 +21,7 @@ struct PresetEntry {
   std::vector<ParameterValue> defaults;
 };
 
-// smoke, fire, snow, fireworks, each with every parameter at its default.
+// smoke, fire, snow, fireworks, cloth, jello, each with every parameter at its default.
 std::vector<PresetEntry> preset_catalogue();
 
 // The parameters of a preset effect as the scene left them; empty for "particles".

@@ -1,11 +1,13 @@
 add_library(plume_systems
   attributes_over_life.cpp
+  block_conjugate_gradient.cpp
   cloth.cpp
   jello.cpp
   mechanical_energy.cpp
   particle_system.cpp
   spring_implicit_euler.cpp
   spring_mesh.cpp
+  stability_search.cpp
   reference/accuracy_method.cpp
   reference/accuracy_study.cpp
   reference/reference_problems.cpp)

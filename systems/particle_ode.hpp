@@ -2,7 +2,7 @@
 // The lecture's particle system as an OdeSystem over a run of particles of a pool:
 // dimension 6n, state (x, v), derivative (v, f/m). Its current state is the pool's own
 // columns (a ParticleSpan): get_state and set_state copy between them and a solver's work
-// states, so a step reads and writes each particle's state once at each end.
+// states, and state() hands them out for the solvers that update a state in place.
 //
 // derivative() runs the lecture's three phases, each a loop over blocks run by the
 // Executor: clear the force accumulators; accumulate every force; gather v and f/m into
@@ -48,7 +48,10 @@ class ParticleOde {
 
   ParticleOde(const ParticleModel& model, const ParticleSpan& particles, const float* inverse_mass,
               const ForceScratch& scratch, double t)
-      : model_(model), current_(particles), inverse_mass_(inverse_mass), scratch_(scratch), t_(t) {}
+      : model_(model), current_(particles),
+        live_(State::view({particles.x, particles.y, particles.z, particles.vx, particles.vy, particles.vz},
+                          particles.n)),
+        inverse_mass_(inverse_mass), scratch_(scratch), t_(t) {}
 
   [[nodiscard]] std::size_t dimension() const { return current_.n * State::kColumns; }
   [[nodiscard]] double time() const { return t_; }
@@ -58,6 +61,8 @@ class ParticleOde {
       for (std::size_t c = 0; c < State::kColumns; ++c) std::copy(current_.column(c) + b, current_.column(c) + e, x.column(c) + b);
     });
   }
+  // The pool's own columns as a State, for solvers that update them in place.
+  [[nodiscard]] State& state() noexcept { return live_; }
   void set_state(const State& x) {
     Executor::blocks(current_.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
       for (std::size_t c = 0; c < State::kColumns; ++c) std::copy(x.column(c) + b, x.column(c) + e, current_.column(c) + b);
@@ -107,6 +112,7 @@ class ParticleOde {
  private:
   const ParticleModel& model_;
   ParticleSpan current_;
+  State live_;  // a view of current_'s columns
   const float* inverse_mass_;
   ForceScratch scratch_;
   double t_;

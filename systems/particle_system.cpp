@@ -9,7 +9,10 @@
 #include <vector>
 
 #include "core/parallel.hpp"
+#include "systems/particle_implicit_euler.hpp"
 #include "systems/particle_ode.hpp"
+#include "systems/spring_implicit_euler.hpp"
+#include "systems/velocity_damping.hpp"
 
 namespace plume {
 namespace {
@@ -84,6 +87,8 @@ ParticleSystem::~ParticleSystem() = default;
 ParticleSystem::ParticleSystem(ParticleSystem&&) noexcept = default;
 ParticleSystem& ParticleSystem::operator=(ParticleSystem&&) noexcept = default;
 
+int ParticleSystem::last_solver_iterations() const noexcept { return implicit_ ? implicit_->last_iterations() : 0; }
+
 void ParticleSystem::keep_deaths(bool keep) {
   keep_deaths_ = keep;
   deaths_.clear();
@@ -132,7 +137,15 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
                                          ages ? pool_.column(Attribute::age) + begin : nullptr,
                                          timed ? &s.timings.forces : nullptr},
                             time_);
-  plume::step(method, ode, h, s.workspace);
+  if (method != Integrator::implicit_euler) {
+    plume::step(method, ode, h, s.workspace);
+  } else if (model_.springs.empty()) {
+    particle_implicit_euler_step<Executor>(ode, inverse_mass, velocity_damping(model_.forces), h, s.workspace);
+  } else {
+    // Springs are only stepped pool-wide, so here the range is the whole pool.
+    if (!implicit_) implicit_ = std::make_unique<SpringImplicitEuler>();
+    implicit_->step(model_, particles, inverse_mass, s.mass.data(), time_, h);
+  }
   const Clock::time_point integrated = now();
 
   // After the step: the lecture's post-step collision projection.

@@ -9,6 +9,11 @@
 //     look, store. The pool streams through memory once per step.
 //   - With springs the particles are coupled, so the step runs over the whole pool, each
 //     derivative phase a parallel loop with a barrier after it.
+// Integrator::implicit_euler is Baraff and Witkin's linearised backward Euler: with springs
+// the sparse solve of spring_implicit_euler.hpp over the whole pool, without springs its
+// diagonal case per chunk (particle_implicit_euler.hpp). Either way drag and wind are taken
+// implicitly and the other fields explicitly, and contacts are classified before the step
+// and resolved after it, as for the explicit methods.
 // Chunk boundaries are fixed multiples of kChunk and nothing is reduced across particles,
 // so the result is bit-identical for any number of threads.
 //
@@ -34,6 +39,8 @@ namespace plume {
 // 1024 particles: a 24 KiB state, and RK4's five work states and the force scratch put a
 // chunk's working set near 170 KiB, inside a typical L2.
 inline constexpr std::size_t kChunk = 1024;
+
+class SpringImplicitEuler;
 
 class ParticleSystem {
  public:
@@ -65,6 +72,8 @@ class ParticleSystem {
   [[nodiscard]] const StepTimings& timings() const noexcept { return timings_; }
   // Particles stepped, summed over steps: the work done, whatever the threads.
   [[nodiscard]] std::uint64_t particle_steps() const noexcept { return particle_steps_; }
+  // Conjugate-gradient iterations of the last implicit Euler step on springs (0 before one).
+  [[nodiscard]] int last_solver_iterations() const noexcept;
 
  private:
   struct Scratch;
@@ -79,6 +88,7 @@ class ParticleSystem {
   double time_ = 0.0;
   std::unique_ptr<ChunkScratches> chunk_scratch_;  // one per worker thread
   std::unique_ptr<Scratch> pool_scratch_;          // the coupled path's, pool-wide
+  std::unique_ptr<SpringImplicitEuler> implicit_;  // the coupled path's implicit solver, made on first use
   bool keep_deaths_ = false;
   std::vector<ParticleDeath> deaths_;
   bool measuring_ = false;

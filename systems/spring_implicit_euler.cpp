@@ -5,6 +5,7 @@
 
 #include "core/parallel.hpp"
 #include "core/particle_block.hpp"
+#include "systems/velocity_damping.hpp"
 
 namespace plume {
 namespace {
@@ -13,6 +14,9 @@ using Mat3 = Eigen::Matrix3d;
 
 // A free particle's rows gather a dozen or so springs each: 64 particles a task.
 constexpr std::size_t kAssemblyGrain = 64;
+// A cap on conjugate-gradient iterations: the stiff cloths of the tests converge in a few
+// hundred; a solve that reaches the cap keeps its best iterate.
+constexpr int kMaxIterations = 1000;
 
 // df_a/dx_a and df_a/dv_a of one spring, seen from its end a (symmetric in a and b).
 struct SpringJacobian {
@@ -86,7 +90,8 @@ void SpringImplicitEuler::build_pattern(const SpringSet& springs, const float* i
   system_.makeCompressed();
   rhs_.setZero(unknowns);
   dv_.setZero(unknowns);
-  solver_.setMaxIterations(1000);
+  block_inverse_.assign(particle_of_.size(), Mat3::Identity());
+  solver_.reserve(unknowns);
   mass_norm_ = 0.0;
   for (std::uint32_t i : particle_of_) mass_norm_ += 3.0 / (double(inverse_mass[i]) * inverse_mass[i]);
   mass_norm_ = std::sqrt(mass_norm_);
@@ -119,12 +124,7 @@ void SpringImplicitEuler::step(const ParticleModel& model, const ParticleSpan& s
   if (repin) build_pattern(springs, inverse_mass, n);
 
   accumulate_forces(model, state, mass, t);
-  // Drag and wind, f = -c v + ..., contribute -c I to df/dv.
-  double drag = 0.0;
-  for (const ForceField& force : model.forces) {
-    if (const auto* d = std::get_if<Drag>(&force)) drag += d->k;
-    if (const auto* w = std::get_if<Wind>(&force)) drag += w->coefficient;
-  }
+  const double drag = velocity_damping(model.forces);  // df/dv = -drag I from the fields
 
   double* values = system_.valuePtr();
   const auto* outer = system_.outerIndexPtr();
@@ -152,20 +152,21 @@ void SpringImplicitEuler::step(const ParticleModel& model, const ParticleSpan& s
         rhs += h * h * (jac.dx * (vi - velocity_at(state, j)));
       }
       add_block(diagonal_block_[f], diagonal);
+      block_inverse_[f] = diagonal.inverse();
       rhs_.segment<3>(static_cast<Eigen::Index>(3 * f)) = rhs;
     }
   });
 
-  // The residual is a force-like quantity, about M times the velocity error. Solve to a
-  // velocity error of ~1 um/s (far below what float positions resolve per step), or to a
-  // relative 1e-6 when the right-hand side is large; a near-zero right-hand side (a cloth
+  // The residual is a momentum, about M times the velocity error. Solve to a velocity error
+  // of ~10 um/s (at 60 Hz 0.17 um a step, below what float positions near 2 m resolve), or
+  // to a relative 1e-6 when the right-hand side is large; a near-zero right-hand side (a cloth
   // at rest) then costs a handful of iterations instead of chasing a relative tolerance.
   const double rhs_norm = rhs_.norm();
-  solver_.setTolerance(std::clamp(rhs_norm > 0.0 ? 1e-6 * mass_norm_ / rhs_norm : 1.0, 1e-6, 0.5));
-  solver_.compute(system_);
-  dv_ = solver_.solveWithGuess(rhs_, dv_);
-  iterations_ = static_cast<int>(solver_.iterations());
-  residual_ = solver_.error();
+  const double tolerance = std::clamp(rhs_norm > 0.0 ? 1e-5 * mass_norm_ / rhs_norm : 1.0, 1e-6, 0.5);
+  const BlockConjugateGradient::Result solved =
+      solver_.solve(system_, block_inverse_, rhs_, dv_, tolerance, kMaxIterations);
+  iterations_ = solved.iterations;
+  residual_ = solved.relative_residual;
 
   parallel_blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {

@@ -16,8 +16,11 @@
 // for a fully constrained particle: their dv is zero, so their rows and columns leave the
 // system. The sparsity pattern is built once per pinning; each step fills the values in
 // parallel, one particle's rows per task (each row gathers its own springs: no races), and
-// solves with Eigen's conjugate gradient in double precision.
-#include <Eigen/IterativeLinearSolvers>
+// solves in double precision by block-Jacobi preconditioned conjugate gradient
+// (block_conjugate_gradient.hpp), warm-started from the previous step's dv. After the first
+// step (or a change of pinning) a step allocates nothing, and its result does not depend
+// on the thread count.
+#include <Eigen/LU>
 #include <Eigen/SparseCore>
 #include <cstddef>
 #include <cstdint>
@@ -25,6 +28,7 @@
 
 #include "core/aligned_buffer.hpp"
 #include "core/particle_span.hpp"
+#include "systems/block_conjugate_gradient.hpp"
 #include "systems/particle_model.hpp"
 
 namespace plume {
@@ -54,7 +58,8 @@ class SpringImplicitEuler {
   std::vector<std::int32_t> diagonal_block_;    // free index -> slot of its diagonal block
   Matrix system_;
   Eigen::VectorXd rhs_, dv_;
-  Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper> solver_;
+  std::vector<Eigen::Matrix3d> block_inverse_;  // free index -> inverse of its diagonal block
+  BlockConjugateGradient solver_;
   double mass_norm_ = 0.0;  // sqrt(sum m^2) over the free particles' degrees of freedom
   AlignedBuffer<float> f_[3];
   int iterations_ = 0;

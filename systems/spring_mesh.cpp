@@ -7,7 +7,7 @@ void SpringMesh::connect(std::uint32_t a, std::uint32_t b, SpringClass c, const 
   classes.push_back(c);
 }
 
-ParticleSystem make_spring_system(const SpringMesh& mesh, ParticleModel model) {
+ParticleSystem make_spring_system(const SpringMesh& mesh, ParticleModel model, const Vec3f& velocity) {
   const std::size_t n = mesh.positions.size();
   model.springs = SpringSet(mesh.springs, n);
   ParticleSystem system({n, {}}, std::move(model));
@@ -18,6 +18,10 @@ ParticleSystem make_spring_system(const SpringMesh& mesh, ParticleModel model) {
     pool.column(Attribute::py)[i] = mesh.positions[i].y();
     pool.column(Attribute::pz)[i] = mesh.positions[i].z();
     pool.column(Attribute::inverse_mass)[i] = mesh.inverse_mass[i];
+    const Vec3f v = mesh.inverse_mass[i] > 0.0f ? velocity : Vec3f::Zero();
+    pool.column(Attribute::vx)[i] = v.x();
+    pool.column(Attribute::vy)[i] = v.y();
+    pool.column(Attribute::vz)[i] = v.z();
   }
   return system;
 }

@@ -42,7 +42,8 @@ struct SpringMesh {
   void connect(std::uint32_t a, std::uint32_t b, SpringClass c, const SpringParameters& p);
 };
 
-// A ParticleSystem over the mesh, with `model`'s forces and planes and the mesh's springs.
-ParticleSystem make_spring_system(const SpringMesh& mesh, ParticleModel model);
+// A ParticleSystem over the mesh, with `model`'s forces and planes and the mesh's springs;
+// every free particle starts at `velocity`, pinned ones at rest.
+ParticleSystem make_spring_system(const SpringMesh& mesh, ParticleModel model, const Vec3f& velocity = Vec3f::Zero());
 
 }  // namespace plume

@@ -9,13 +9,17 @@ namespace plume {
 template <OdeSystem S>
 void explicit_euler_step(S& sys, double h, SolverWorkspace<typename S::State>& w) {
   using A = typename S::Algebra;
-  auto& x = w.state(0, sys);
   auto& k = w.state(1, sys);
   const double t = sys.time();
   sys.derivative(k);
-  sys.get_state(x);
-  A::template combine<1>(x, x, {h}, {&k});
-  sys.set_state(x);
+  if constexpr (InPlaceSystem<S>) {
+    A::template combine<1>(sys.state(), sys.state(), {h}, {&k});
+  } else {
+    auto& x = w.state(0, sys);
+    sys.get_state(x);
+    A::template combine<1>(x, x, {h}, {&k});
+    sys.set_state(x);
+  }
   sys.set_time(t + h);
 }
 

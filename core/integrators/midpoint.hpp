@@ -1,4 +1,5 @@
 #pragma once
+#include "core/integrators/set_combined_state.hpp"
 #include "core/ode_system.hpp"
 #include "core/solver_workspace.hpp"
 
@@ -8,19 +9,16 @@ namespace plume {
 // slope for the whole step. k1 = f(x, t); k2 = f(x + h/2 k1, t + h/2); x += h k2. Second order.
 template <OdeSystem S>
 void midpoint_step(S& sys, double h, SolverWorkspace<typename S::State>& w) {
-  using A = typename S::Algebra;
   auto& x0 = w.state(0, sys);
   auto& k = w.state(1, sys);
   auto& y = w.state(2, sys);
   const double t = sys.time();
   sys.get_state(x0);
   sys.derivative(k);
-  A::template combine<1>(y, x0, {0.5 * h}, {&k});
-  sys.set_state(y);
+  set_combined_state<S, 1>(sys, y, x0, {0.5 * h}, {&k});
   sys.set_time(t + 0.5 * h);
   sys.derivative(k);
-  A::template combine<1>(y, x0, {h}, {&k});
-  sys.set_state(y);
+  set_combined_state<S, 1>(sys, y, x0, {h}, {&k});
   sys.set_time(t + h);
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/integrators/set_combined_state.hpp"
 #include "core/ode_system.hpp"
 #include "core/solver_workspace.hpp"
 
@@ -10,7 +11,6 @@ namespace plume {
 //   x(t+h) = x + h/6 (k1 + 2 k2 + 2 k3 + k4)
 template <OdeSystem S>
 void runge_kutta4_step(S& sys, double h, SolverWorkspace<typename S::State>& w) {
-  using A = typename S::Algebra;
   auto& x0 = w.state(0, sys);
   auto& k1 = w.state(1, sys);
   auto& k2 = w.state(2, sys);
@@ -20,19 +20,15 @@ void runge_kutta4_step(S& sys, double h, SolverWorkspace<typename S::State>& w) 
   const double t = sys.time();
   sys.get_state(x0);
   sys.derivative(k1);
-  A::template combine<1>(y, x0, {0.5 * h}, {&k1});
-  sys.set_state(y);
+  set_combined_state<S, 1>(sys, y, x0, {0.5 * h}, {&k1});
   sys.set_time(t + 0.5 * h);
   sys.derivative(k2);
-  A::template combine<1>(y, x0, {0.5 * h}, {&k2});
-  sys.set_state(y);
+  set_combined_state<S, 1>(sys, y, x0, {0.5 * h}, {&k2});
   sys.derivative(k3);
-  A::template combine<1>(y, x0, {h}, {&k3});
-  sys.set_state(y);
+  set_combined_state<S, 1>(sys, y, x0, {h}, {&k3});
   sys.set_time(t + h);
   sys.derivative(k4);
-  A::template combine<4>(y, x0, {h / 6, h / 3, h / 3, h / 6}, {&k1, &k2, &k3, &k4});
-  sys.set_state(y);
+  set_combined_state<S, 4>(sys, y, x0, {h / 6, h / 3, h / 3, h / 6}, {&k1, &k2, &k3, &k4});
 }
 
 }  // namespace plume

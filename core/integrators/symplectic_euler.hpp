@@ -11,14 +11,21 @@ namespace plume {
 template <SecondOrderSystem S>
 void symplectic_euler_step(S& sys, double h, SolverWorkspace<typename S::State>& w) {
   using A = typename S::Algebra;
-  auto& x = w.state(0, sys);
   auto& k = w.state(1, sys);
   const double t = sys.time();
   sys.derivative(k);
-  sys.get_state(x);
-  A::add_part(x, Part::velocity, h, k, Part::velocity);
-  A::add_part(x, Part::position, h, x, Part::velocity);
-  sys.set_state(x);
+  const auto kick_and_drift = [&](auto& x) {
+    A::add_part(x, Part::velocity, h, k, Part::velocity);
+    A::add_part(x, Part::position, h, x, Part::velocity);
+  };
+  if constexpr (InPlaceSystem<S>) {
+    kick_and_drift(sys.state());
+  } else {
+    auto& x = w.state(0, sys);
+    sys.get_state(x);
+    kick_and_drift(x);
+    sys.set_state(x);
+  }
   sys.set_time(t + h);
 }
 

@@ -72,7 +72,7 @@ struct Option {
   void (*apply)(SimulateOptions& options, std::string_view name, std::string_view value);
 };
 
-constexpr std::array<Option, 7> kSimulateOptions = {{
+constexpr std::array<Option, 8> kSimulateOptions = {{
     {"--steps", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.steps = unsigned_value(n, v); }},
     {"--threads", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.threads = threads_value(n, v); }},
     {"--integrator", true,
@@ -86,6 +86,8 @@ constexpr std::array<Option, 7> kSimulateOptions = {{
      }},
     {"--dump-every", true,
      [](SimulateOptions& o, std::string_view n, std::string_view v) { o.dump_every = positive_value(n, v); }},
+    {"--report-every", true,
+     [](SimulateOptions& o, std::string_view n, std::string_view v) { o.report_every = positive_value(n, v); }},
 }};
 
 constexpr std::array<std::string_view, kSimulateOptions.size() + 1> option_names() {
@@ -152,6 +154,10 @@ Command parse_arguments(std::span<const std::string_view> args) {
   if (command == "--version") return VersionRequest{};
   if (command == "simulate") return parse_simulate(args.subspan(1));
   if (command == "check") return parse_check(args.subspan(1));
+  if (command == "render") {
+    if (auto options = parse_render_arguments(args.subspan(1))) return *std::move(options);
+    return HelpRequest{};
+  }
   if (command == "accuracy") {
     if (auto options = parse_accuracy_arguments(args.subspan(1))) return *std::move(options);
     return HelpRequest{};
@@ -160,7 +166,7 @@ Command parse_arguments(std::span<const std::string_view> args) {
     if (args.size() > 1) throw UsageError("effects takes no arguments, got " + quoted(args[1]));
     return EffectsRequest{};
   }
-  constexpr std::array<std::string_view, 7> kCommands = {"simulate", "check", "effects", "accuracy",
+  constexpr std::array<std::string_view, 8> kCommands = {"simulate", "check", "effects", "accuracy", "render",
                                                          "help",     "--help", "--version"};
   throw UsageError("unknown command " + quoted(command) + suggestion(command, kCommands) + " (see plume --help)");
 }

@@ -11,6 +11,7 @@
 
 #include "core/integrator.hpp"
 #include "effects/cli/accuracy_arguments.hpp"
+#include "effects/cli/render_arguments.hpp"
 
 namespace plume::cli {
 
@@ -27,6 +28,7 @@ struct SimulateOptions {
   bool hash = false;
   std::optional<std::string> dump;        // CSV file
   std::optional<std::uint64_t> dump_every;  // with dump: every K steps, and the last
+  std::optional<std::uint64_t> report_every;  // print stretch, energy and finiteness every K steps
 };
 
 // plume effects: the presets and their parameters.
@@ -37,7 +39,8 @@ struct CheckOptions {
   std::string scene;
 };
 
-using Command = std::variant<HelpRequest, VersionRequest, SimulateOptions, EffectsRequest, CheckOptions, AccuracyOptions>;
+using Command = std::variant<HelpRequest, VersionRequest, SimulateOptions, EffectsRequest, CheckOptions, AccuracyOptions,
+                             RenderOptions>;
 
 // `args` are the program's arguments after its name.
 Command parse_arguments(std::span<const std::string_view> args);

@@ -45,7 +45,10 @@ void check(const CheckOptions& options, std::FILE* out) {
   for (const EffectDescription& description : scene.effects) {
     const Effect effect = build_effect(description, context);
     std::fprintf(out, "\n%s (%s)", effect.name().c_str(), effect.type().c_str());
-    if (effect.type() != "particles") {
+    if (effect.type() == "cloth" || effect.type() == "jello") {
+      // Built with the scene and stepped to the end: a place, but no window or blend.
+      std::fprintf(out, " at %s", vec(effect.placement().position).c_str());
+    } else if (effect.type() != "particles") {
       std::fprintf(out, " at %s, %s, blend %s", vec(effect.placement().position).c_str(),
                    window(effect.placement()).c_str(), std::string(name(effect.blend())).c_str());
     }

@@ -12,7 +12,9 @@ void list_effects(std::FILE* out) {
                "Effect types of a scene's \"effects\" (the keys an entry takes besides its type):\n"
                "  particles  a fixed set of particles, given or generated (README: Scene files)\n"
                "  smoke, fire, snow, fireworks  presets: \"name\", \"position\", \"velocity\", \"start\", "
-               "\"end\", then any parameter below to override its default\n");
+               "\"end\", then any parameter below to override its default\n"
+               "  cloth, jello  spring-mass effects: \"name\", \"position\" (cloth: its top-left particle; jello: "
+               "its lowest corner), \"velocity\" (at the start), then any parameter below\n");
   for (const PresetEntry& preset : preset_catalogue()) {
     std::fprintf(out, "\n%s: %s\n", std::string(preset.type).c_str(), std::string(preset.summary).c_str());
     std::size_t width = 0;

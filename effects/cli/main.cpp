@@ -14,6 +14,7 @@
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/check_command.hpp"
 #include "effects/cli/effects_command.hpp"
+#include "effects/cli/render_command.hpp"
 #include "effects/cli/simulate_command.hpp"
 #include "effects/cli/usage.hpp"
 #include "effects/cli/usage_error.hpp"
@@ -65,6 +66,10 @@ struct Dispatch {
   }
   int operator()(const plume::cli::CheckOptions& options) const {
     plume::cli::check(options, stdout);
+    return kSuccess;
+  }
+  int operator()(const plume::cli::RenderOptions& options) const {
+    plume::cli::render(options, stdout);
     return kSuccess;
   }
 };

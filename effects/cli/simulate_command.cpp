@@ -12,6 +12,7 @@
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/csv_dump.hpp"
 #include "effects/cli/report_format.hpp"
+#include "effects/cli/stability_report.hpp"
 #include "effects/scene.hpp"
 #include "effects/world.hpp"
 
@@ -85,13 +86,20 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
   if (dump_file) dump.emplace(dump_file->stream());
   const std::uint64_t every = options.dump_every.value_or(0);
   if (dump && every != 0) dump->write_state(world);
+  std::optional<StabilityReport> report;
+  if (options.report_every) {
+    report.emplace(out, world);
+    report->write(world);
+  }
 
   const auto start = std::chrono::steady_clock::now();
   for (std::uint64_t i = 0; i < steps; ++i) {
     world.step();
     if (dump && every != 0 && world.steps_taken() % every == 0) dump->write_state(world);
+    if (report && world.steps_taken() % *options.report_every == 0) report->write(world);
   }
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+  if (report) report->finish(world);
 
   // The final state, unless the last periodic snapshot was it.
   if (dump && (every == 0 || world.steps_taken() % every != 0)) dump->write_state(world);

@@ -2,6 +2,7 @@ plume_test_binary(plume_core_tests
   particle_pool_test.cpp
   integrator_order_test.cpp
   euler_stability_test.cpp
+  integrator_stability_test.cpp
   column_algebra_test.cpp
   damped_spring_test.cpp
   spring_set_test.cpp

@@ -12,9 +12,16 @@ plume_test_binary(plume_effects_tests
   preset_scene_test.cpp
   effects_cli_test.cpp
   step_allocation_test.cpp
+  spring_effects_test.cpp
   ../core/allocation_counter.cpp
   tableau_file_test.cpp
-  accuracy_command_test.cpp)
+  accuracy_command_test.cpp
+  render_command_test.cpp
+  showcase_scene_test.cpp
+  render/contact_sheet_test.cpp
+  render/depth_sort_test.cpp
+  render/png_file_test.cpp
+  render/renderer_test.cpp)
 target_link_libraries(plume_effects_tests PRIVATE plume::effects)
 # allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
 target_link_options(plume_effects_tests PRIVATE "LINKER:--wrap=malloc")

@@ -1,6 +1,6 @@
 // End-to-end checks of `plume accuracy`: the orders it fits against theory, the CSV's
 // columns, Plume and Odeint side by side, user tableaux good and bad, the diagram, and the
-// exit statuses of bad usage. Also simulate's refusal of implicit_euler on particle pools.
+// exit statuses of bad usage.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -210,15 +210,6 @@ TEST_F(AccuracyCli, AnUnwritableCsvFailsBeforeAnyWork) {
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.err, "plume: cannot write \"" + work("missing/a.csv") + "\": No such file or directory\n");
   EXPECT_EQ(run.out, "");
-}
-
-// implicit_euler, which the study runs on the reference problems, cannot step particle
-// pools: simulate says so instead of stepping.
-TEST_F(AccuracyCli, SimulateRefusesImplicitEulerOnParticles) {
-  const ProgramRun run = plume("simulate '" PLUME_SCENES_DIR "/rain.json' --integrator implicit_euler --steps 1");
-  EXPECT_NE(run.status, 0);
-  EXPECT_EQ(run.err.rfind("plume: implicit_euler needs a system whose state is an Eigen vector of doubles", 0), 0u)
-      << run.err;
 }
 
 }  // namespace

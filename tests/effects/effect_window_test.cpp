@@ -29,8 +29,8 @@ TEST(EffectWindow, ASnowOnlySceneBuildsAndAllocatesNothingElse) {
   EXPECT_EQ(world.bytes(), snow.bytes());
   EXPECT_EQ(snow.bytes(), snow.system()->pool().bytes());
   EXPECT_GT(snow.bytes(), 0u);
-  // Four presets exist; the World knows one.
-  EXPECT_EQ(preset_catalogue().size(), 4u);
+  // Six effect types have parameters (four presets, cloth and jello); the World knows one.
+  EXPECT_EQ(preset_catalogue().size(), 6u);
 }
 
 TEST(EffectWindow, StepCostDoesNotDependOnPresetsOutsideTheirWindow) {

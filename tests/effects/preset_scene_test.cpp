@@ -82,7 +82,7 @@ TEST(PresetScenes, UnknownPresetsAreNamed) {
   EXPECT_EQ(effect_error(R"({"type": "smok"})"),
             "show.json: /effects/0/type: unknown effect type \"smok\" (did you mean \"smoke\"?)");
   EXPECT_EQ(effect_error(R"({"type": "rain"})"),
-            "show.json: /effects/0/type: unknown effect type \"rain\" (valid: particles, smoke, fire, snow, fireworks)");
+            "show.json: /effects/0/type: unknown effect type \"rain\" (valid: particles, smoke, fire, snow, fireworks, cloth, jello)");
 }
 
 TEST(PresetScenes, NegativeRateIsRejected) {

@@ -27,5 +27,19 @@ TEST(StepAllocation, APresetSceneStepsWithoutAllocatingAfterWarmUp) {
   EXPECT_GT(world.effects()[0].alive(), 1000u);  // the sparks were really there
 }
 
+
+TEST(StepAllocation, AClothUnderImplicitEulerStepsWithoutAllocatingAfterWarmUp) {
+  // The first step builds the solver's sparsity pattern and sizes its vectors; after it,
+  // assembly and the conjugate-gradient solve reuse them.
+  World world(parse_scene(R"({"integrator": "implicit_euler", "dt": 0.016666666666666666,
+      "planes": [{"point": [0, 0, 0], "normal": [0, 1, 0]}],
+      "effects": [{"type": "cloth", "width": 16, "height": 16}, {"type": "jello", "size": 4}]})", "alloc.json"),
+              {.threads = 1});
+  world.step();
+  const std::size_t before = test_support::heap_allocations();
+  for (int i = 0; i < 60; ++i) world.step();
+  EXPECT_EQ(test_support::heap_allocations() - before, 0u);
+}
+
 }  // namespace
 }  // namespace plume

@@ -1,7 +1,9 @@
-// Plane collisions through the whole step: fast particles never tunnel, resting particles
-// neither sink nor jitter, bouncing particles settle.
+// Plane collisions through the whole step, for every integrator: fast particles never
+// tunnel (against the ground and against tilted planes), resting particles neither sink
+// nor jitter (on the ground, and held by friction on a slope), bouncing particles settle.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -44,7 +46,7 @@ TEST_P(NoTunnelling, AFastParticleNeverEndsAStepBelowTheGround) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Speeds, NoTunnelling,
-                         ::testing::Combine(::testing::ValuesIn(kIntegrators), ::testing::Values(120.0f, 1000.0f)),
+                         ::testing::Combine(::testing::ValuesIn(kAllIntegrators), ::testing::Values(120.0f, 1000.0f)),
                          [](const auto& info) {
                            return std::string(name(std::get<0>(info.param))) + "_" +
                                   std::to_string(static_cast<int>(std::get<1>(info.param)));
@@ -67,7 +69,7 @@ TEST_P(RestingContact, NeitherSinksNorJittersOverTenThousandSteps) {
   EXPECT_LT(fastest, 1e-6f);
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, RestingContact, ::testing::ValuesIn(kIntegrators),
+INSTANTIATE_TEST_SUITE_P(Integrators, RestingContact, ::testing::ValuesIn(kAllIntegrators),
                          [](const auto& info) { return std::string(name(info.param)); });
 
 TEST(Bouncing, ADroppedParticleLosesHeightEachBounceThenRests) {
@@ -102,6 +104,68 @@ TEST(Friction, ASlidingParticleStopsOnAFrictionalGround) {
   EXPECT_EQ(system.pool().column(Attribute::vx)[0], 0.0f);
   EXPECT_NEAR(system.pool().column(Attribute::px)[0], 0.41f, 0.02f);
 }
+
+
+Vec3f unit(float x, float y, float z) { return Vec3f(x, y, z).normalized(); }
+
+float distance_to(const Plane& p, const ParticleSystem& s) {
+  const ParticlePool& pool = s.pool();
+  const Vec3f x(pool.column(Attribute::px)[0], pool.column(Attribute::py)[0], pool.column(Attribute::pz)[0]);
+  return (x - p.point).dot(p.normal);
+}
+
+class TiltedPlanes : public ::testing::TestWithParam<Integrator> {};
+
+TEST_P(TiltedPlanes, ParticlesAtAThousandMetresASecondNeverEndAStepBehindThem) {
+  for (const Vec3f& normal : {unit(1, 1, 0), unit(0, 1, 1), unit(-1, 2, 0.5f), unit(0.3f, 1, -0.8f)}) {
+    ParticleModel model;
+    model.forces = {Gravity{}};
+    Plane plane;
+    plane.point = {1.0f, -2.0f, 0.5f};
+    plane.normal = normal;
+    model.planes = {plane};
+    ParticleSystem system({1, {}}, std::move(model));
+    system.pool().spawn(1);
+    // 0.2 m in front, heading in at 1000 m/s with a sideways 50 m/s: a step covers 4 m.
+    const Vec3f side = normal.cross(Vec3f(0.0f, 0.0f, 1.0f)).normalized();
+    const Vec3f x = plane.point + 0.2f * normal, v = -1000.0f * normal + 50.0f * side;
+    ParticlePool& pool = system.pool();
+    pool.column(Attribute::px)[0] = x.x();
+    pool.column(Attribute::py)[0] = x.y();
+    pool.column(Attribute::pz)[0] = x.z();
+    pool.column(Attribute::vx)[0] = v.x();
+    pool.column(Attribute::vy)[0] = v.y();
+    pool.column(Attribute::vz)[0] = v.z();
+    for (int i = 0; i < 480; ++i) {
+      system.step(GetParam(), 1.0 / 240);
+      ASSERT_GE(distance_to(plane, system), -plane.epsilon) << name(GetParam()) << " step " << i;
+      if (i == 0) {
+        const Vec3f v1(pool.column(Attribute::vx)[0], pool.column(Attribute::vy)[0], pool.column(Attribute::vz)[0]);
+        EXPECT_GT(v1.dot(normal), 0.0f) << "bounced on the first, crossing step";
+      }
+    }
+  }
+}
+
+TEST_P(TiltedPlanes, AParticleRestingOnARoughSlopeStaysExactlyStill) {
+  // A 30 degree slope with friction 1 > tan 30: static friction holds the particle.
+  ParticleModel model;
+  model.forces = {Gravity{}};
+  Plane slope;
+  slope.normal = unit(-0.5f, 0.8660254f, 0.0f);
+  slope.friction = 1.0f;
+  model.planes = {slope};
+  ParticleSystem system({1, {}}, std::move(model));
+  system.pool().spawn(1);
+  for (int i = 0; i < 10'000; ++i) {
+    system.step(GetParam(), 1.0 / 240);
+    ASSERT_EQ(system.pool().column(Attribute::px)[0], 0.0f) << name(GetParam()) << " step " << i;
+    ASSERT_EQ(system.pool().column(Attribute::py)[0], 0.0f) << name(GetParam()) << " step " << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, TiltedPlanes, ::testing::ValuesIn(kAllIntegrators),
+                         [](const auto& info) { return std::string(name(info.param)); });
 
 }  // namespace
 }  // namespace plume

@@ -37,14 +37,14 @@ TEST(Determinism, W1MatchesTheGoldenHashAtEveryThreadCount) {
 }
 
 TEST(Determinism, EveryIntegratorIsThreadCountInvariant) {
-  for (Integrator method : kIntegrators) {
+  for (Integrator method : kAllIntegrators) {
     const std::string serial = w1_hash(method, 1, 60);
     for (int threads : {2, 3, 8}) EXPECT_EQ(w1_hash(method, threads, 60), serial) << name(method);
   }
 }
 
 // A spring-coupled net takes the pool-wide path; its phases must be just as reproducible.
-std::string net_hash(int threads) {
+std::string net_hash(int threads, Integrator method, double h, int steps) {
   constexpr std::uint32_t kSide = 40;
   std::vector<DampedSpring> springs;
   for (std::uint32_t r = 0; r < kSide; ++r) {
@@ -66,7 +66,7 @@ std::string net_hash(int threads) {
   system.pool().column(Attribute::inverse_mass)[0] = 0.0f;
   tbb::task_arena arena(threads);
   arena.execute([&] {
-    for (int i = 0; i < 100; ++i) system.step(Integrator::rk4, 1.0 / 600);
+    for (int i = 0; i < steps; ++i) system.step(method, h);
   });
   StateHash hash;
   hash_pool(system.pool(), hash);
@@ -74,8 +74,19 @@ std::string net_hash(int threads) {
 }
 
 TEST(Determinism, SpringNetIsThreadCountInvariant) {
-  const std::string serial = net_hash(1);
-  for (int threads : {2, 3, 4, 8}) EXPECT_EQ(net_hash(threads), serial) << threads << " threads";
+  const std::string serial = net_hash(1, Integrator::rk4, 1.0 / 600, 100);
+  for (int threads : {2, 3, 4, 8}) {
+    EXPECT_EQ(net_hash(threads, Integrator::rk4, 1.0 / 600, 100), serial) << threads << " threads";
+  }
+}
+
+// Implicit Euler assembles and solves in parallel (per-row assembly, block-ordered sums in
+// the conjugate gradient): just as reproducible, at a step 20 times larger.
+TEST(Determinism, SpringNetUnderImplicitEulerIsThreadCountInvariant) {
+  const std::string serial = net_hash(1, Integrator::implicit_euler, 1.0 / 30, 20);
+  for (int threads : {2, 3, 4, 8}) {
+    EXPECT_EQ(net_hash(threads, Integrator::implicit_euler, 1.0 / 30, 20), serial) << threads << " threads";
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Baraff-Witkin implicit Euler on spring-mass systems: exact backward Euler on a linear
-// spring, and the stiff hanging cloth that explicit Euler cannot take at the same step.
+// spring, driven directly (the engine's own path through ParticleSystem::step is in
+// spring_stability_test.cpp).
 #include "systems/spring_implicit_euler.hpp"
 
 #include <gtest/gtest.h>
@@ -7,8 +8,8 @@
 #include <cmath>
 #include <vector>
 
-#include "systems/cloth.hpp"
-#include "systems/mechanical_energy.hpp"
+#include "systems/particle_system.hpp"
+
 
 namespace plume {
 namespace {
@@ -57,54 +58,6 @@ TEST(SpringImplicitEuler, IsExactBackwardEulerOnALinearSpring) {
     EXPECT_NEAR(invariant() / before, 1.0 / (1.0 + h * h * omega2), 1e-4) << "step " << i;
   }
   EXPECT_EQ(system.pool().column(Attribute::px)[0], 0.0f) << "the anchor stays pinned";
-}
-
-ClothDescription stiff_cloth() {
-  ClothDescription c;
-  c.width = 32;
-  c.height = 32;
-  c.spacing = 0.05f;
-  c.particle_mass = 0.001f;                 // 1 g
-  c.stretch = {10000.0f, 0.5f};            // 10,000 N/m
-  c.shear = {1000.0f, 0.2f};
-  c.bend = {100.0f, 0.05f};
-  c.pinned_corners = {ClothCorner::top_left, ClothCorner::top_right};
-  return c;
-}
-
-ParticleSystem hanging_cloth() {
-  ParticleModel model;
-  model.forces = {Gravity{}};
-  return make_spring_system(make_cloth(stiff_cloth()), std::move(model));
-}
-
-TEST(SpringImplicitEuler, StiffClothHangsStablyAtThirtyHertz) {
-  ParticleSystem cloth = hanging_cloth();
-  ImplicitStepper stepper(cloth);
-  const double h = 1.0 / 30;
-  double previous = mechanical_energy(cloth).total();
-  for (int i = 0; i < 300; ++i) {  // ten seconds
-    stepper.step(h);
-    ASSERT_TRUE(state_is_finite(cloth.pool())) << "step " << i;
-    const double energy = mechanical_energy(cloth).total();
-    ASSERT_LE(energy, previous + 1e-9 * std::abs(previous)) << "energy grew at step " << i;
-    previous = energy;
-    ASSERT_LT(max_spring_stretch(cloth), 1.10) << "Provot's 10% bound, step " << i;
-  }
-  EXPECT_LT(mechanical_energy(cloth).kinetic, 1e-9) << "at rest after ten seconds";
-  // Hanging: the free bottom edge sits below the pinned top edge.
-  EXPECT_LT(cloth.pool().column(Attribute::py)[31 * 32 + 16], cloth.pool().column(Attribute::py)[0] - 1.0f);
-}
-
-TEST(SpringImplicitEuler, ExplicitEulerBlowsUpOnTheSameClothAndStep) {
-  // omega = sqrt(k/m) ~ 3200 rad/s: h omega ~ 100, fifty times Euler's limit of 2.
-  ParticleSystem cloth = hanging_cloth();
-  bool exploded = false;
-  for (int i = 0; i < 30 && !exploded; ++i) {
-    cloth.step(Integrator::euler, 1.0 / 30);
-    exploded = !state_is_finite(cloth.pool()) || max_spring_stretch(cloth) > 10.0;
-  }
-  EXPECT_TRUE(exploded);
 }
 
 }  // namespace

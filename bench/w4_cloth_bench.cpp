@@ -1,0 +1,67 @@
+// W4 cloth: DESIGN's 64 x 64 cloth (bench/w4_cloth.hpp) at dt = 1/60 s, time per step for
+// each integrator. Only implicit Euler is stable at this step (see plume_w4_stability for
+// each method's largest stable step); the explicit methods' state runs off to infinity
+// within a few steps, so whenever it is no longer finite the cloth is put back to its
+// starting state, untimed, and the benchmark times the arithmetic of steps on a sane state.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "bench/bench_arena.hpp"
+#include "bench/w4_cloth.hpp"
+#include "systems/mechanical_energy.hpp"
+
+namespace plume::bench {
+namespace {
+
+constexpr std::array<Attribute, 6> kState = {Attribute::px, Attribute::py, Attribute::pz,
+                                             Attribute::vx, Attribute::vy, Attribute::vz};
+
+// Every this many steps the state is checked, untimed.
+constexpr int kCheckEvery = 16;
+
+void w4(benchmark::State& state, Integrator method) {
+  const auto side = static_cast<std::uint32_t>(state.range(0));
+  ParticleSystem cloth = w4_cloth(side);
+  ParticlePool& pool = cloth.pool();
+  std::vector<std::vector<float>> start;
+  for (Attribute a : kState) start.emplace_back(pool.column(a), pool.column(a) + pool.alive());
+  const auto restart = [&] {
+    for (std::size_t c = 0; c < kState.size(); ++c) std::copy(start[c].begin(), start[c].end(), pool.column(kState[c]));
+  };
+  arena().execute([&] { cloth.step(method, kW4Step); });  // warm-up sizes the scratch
+  restart();
+  std::int64_t restarts = 0, steps = 0;
+  for (auto _ : state) {
+    arena().execute([&] { cloth.step(method, kW4Step); });
+    if (++steps % kCheckEvery == 0) {
+      state.PauseTiming();
+      if (!state_is_finite(pool)) {
+        restart();
+        ++restarts;
+      }
+      state.ResumeTiming();
+    }
+  }
+  benchmark::DoNotOptimize(pool.column(Attribute::py));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(pool.alive()));
+  state.counters["restarts"] = static_cast<double>(restarts);
+  state.counters["stable"] = state_is_finite(pool) && max_spring_stretch(cloth) < 1.5 ? 1 : 0;
+  if (method == Integrator::implicit_euler) state.counters["cg_iterations"] = cloth.last_solver_iterations();
+}
+
+void register_w4() {
+  for (Integrator method : kAllIntegrators) {
+    benchmark::RegisterBenchmark(("W4/" + std::string(name(method))).c_str(), w4, method)
+        ->Arg(64)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+}
+
+const int registered = (register_w4(), 0);
+
+}  // namespace
+}  // namespace plume::bench

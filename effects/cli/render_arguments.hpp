@@ -1,0 +1,31 @@
+#pragma once
+// `plume render [SCENE] [options]`, parsed. Options take their value as the next argument
+// or after '=' (--frames 60, --frames=60) and may come before or after the scene file.
+// Anything malformed throws UsageError.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace plume::cli {
+
+struct RenderOptions {
+  std::optional<std::string> scene;  // none: the built-in showcase
+  std::string out = "frames";         // folder the PNG frames go to
+  std::optional<std::uint64_t> frames;
+  std::optional<double> duration;  // seconds of scene time, instead of frames
+  std::optional<double> fps;       // else the scene's
+  int width = 1280;
+  int height = 720;
+  std::optional<std::string> video;          // an MP4 made by ffmpeg
+  std::optional<std::string> contact_sheet;  // a PNG grid of evenly spaced frames
+  std::optional<int> threads;                // else the scene's
+  std::optional<std::uint64_t> seed;         // else the scene's
+  bool force = false;                        // overwrite existing frames and files
+};
+
+// `args` follow the word "render". Returns nothing for --help.
+std::optional<RenderOptions> parse_render_arguments(std::span<const std::string_view> args);
+
+}  // namespace plume::cli

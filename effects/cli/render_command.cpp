@@ -1,0 +1,194 @@
+#include "effects/cli/render_command.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "effects/cli/atomic_output_file.hpp"
+#include "effects/cli/render_progress.hpp"
+#include "effects/cli/usage_error.hpp"
+#include "effects/render/contact_sheet.hpp"
+#include "effects/render/png_file.hpp"
+#include "effects/render/renderer.hpp"
+#include "effects/render/video_encoder.hpp"
+#include "effects/render/world_render_scene.hpp"
+#include "effects/scene.hpp"
+#include "effects/showcase_scene.hpp"
+#include "effects/world.hpp"
+
+namespace plume::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// A frame that is a whole number of steps computes as a whisker more (12 s at 30 fps is
+// 360.00000000000006 frames); rounding that up would add a frame.
+constexpr double kFrameTolerance = 1e-9;
+
+std::uint64_t frame_count(const RenderOptions& options, const Scene& scene, double fps) {
+  if (options.frames) return *options.frames;
+  const double seconds = options.duration ? *options.duration : static_cast<double>(scene.steps) * scene.dt;
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(seconds * fps - kFrameTolerance)));
+}
+
+// out/frame_0000.png: at least four digits, more for clips of 10,000 frames or longer.
+class FrameNames {
+ public:
+  FrameNames(fs::path folder, std::uint64_t frames) : folder_(std::move(folder)) {
+    for (std::uint64_t n = frames - 1; n >= 10; n /= 10) ++digits_;
+    digits_ = std::max(digits_, 4);
+  }
+  [[nodiscard]] fs::path operator()(std::uint64_t frame) const {
+    std::string number = std::to_string(frame);
+    number.insert(0, static_cast<std::size_t>(std::max(0, digits_ - static_cast<int>(number.size()))), '0');
+    return folder_ / ("frame_" + number + ".png");
+  }
+
+ private:
+  fs::path folder_;
+  int digits_ = 1;
+};
+
+void refuse_existing(const fs::path& path, bool force) {
+  std::error_code error;
+  if (!force && fs::exists(path, error)) {
+    throw UsageError("\"" + path.string() + "\" exists: not overwritten without --force");
+  }
+  if (fs::is_directory(path, error)) throw UsageError("\"" + path.string() + "\" is a folder, not a file");
+}
+
+void prepare_folder(const fs::path& folder) {
+  std::error_code error;
+  if (fs::exists(folder, error) && !fs::is_directory(folder, error)) {
+    throw UsageError("--out \"" + folder.string() + "\" is a file, not a folder");
+  }
+  fs::create_directories(folder, error);
+  if (error) throw OutputError("cannot create folder \"" + folder.string() + "\": " + error.message());
+}
+
+struct Totals {
+  double simulate = 0.0;
+  double draw = 0.0;
+  double write = 0.0;
+  std::size_t peak_particles = 0;
+  std::size_t last_particles = 0;
+};
+
+std::size_t live_particles(const World& world) {
+  std::size_t n = 0;
+  for (const Effect& effect : world.effects()) n += effect.alive();
+  return n;
+}
+
+void print_summary(std::FILE* out, const RenderOptions& options, const FrameNames& names, std::uint64_t frames,
+                   double fps, const Totals& totals, double wall, int threads) {
+  const auto per_frame = [frames](double seconds) { return 1e3 * seconds / static_cast<double>(frames); };
+  std::fprintf(out, "scene      %s\n", options.scene ? options.scene->c_str() : "showcase (built in)");
+  std::fprintf(out, "frames     %llu of %dx%d at %.6g fps: %.6g s of scene time\n",
+               static_cast<unsigned long long>(frames), options.width, options.height, fps,
+               static_cast<double>(frames) / fps);
+  std::fprintf(out, "particles  %zu in the last frame, %zu at most\n", totals.last_particles, totals.peak_particles);
+  std::fprintf(out, "simulate   %.2f ms per frame\n", per_frame(totals.simulate));
+  std::fprintf(out, "render     %.2f ms per frame (draw and read back %.2f, write %.2f)\n",
+               per_frame(totals.draw + totals.write), per_frame(totals.draw), per_frame(totals.write));
+  std::fprintf(out, "wall       %.2f s on %d threads\n", wall, threads);
+  std::fprintf(out, "output     %s", names(0).string().c_str());
+  if (frames > 1) std::fprintf(out, " ... %s", names(frames - 1).string().c_str());
+  std::fprintf(out, "\n");
+  if (options.video) std::fprintf(out, "video      %s\n", options.video->c_str());
+  if (options.contact_sheet) std::fprintf(out, "contact    %s\n", options.contact_sheet->c_str());
+}
+
+}  // namespace
+
+void render(const RenderOptions& options, std::FILE* out) {
+  Scene scene = options.scene ? load_scene(*options.scene) : showcase_scene();
+  if (options.seed) scene.seed = *options.seed;
+  const double fps = options.fps.value_or(scene.fps);
+  const std::uint64_t frames = frame_count(options, scene, fps);
+  const int threads = options.threads.value_or(scene.threads);
+
+  // Every output is checked before any work, so a refusal costs nothing and writes nothing.
+  const FrameNames names(options.out, frames);
+  for (std::uint64_t i = 0; i < frames; ++i) refuse_existing(names(i), options.force);
+  if (options.video) refuse_existing(*options.video, options.force);
+  if (options.contact_sheet) refuse_existing(*options.contact_sheet, options.force);
+  prepare_folder(options.out);
+  std::optional<AtomicOutputFile> video_file, sheet_file;
+  if (options.video) video_file.emplace(*options.video);
+  if (options.contact_sheet) sheet_file.emplace(*options.contact_sheet);
+
+  // llvmpipe rasterises on threads of its own, as many as cores unless told: a count
+  // asked for holds there too, unless the environment already says.
+  if (threads > 0) setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
+  const tbb::global_control thread_limit(
+      tbb::global_control::max_allowed_parallelism,
+      static_cast<std::size_t>(std::max(threads, tbb::info::default_concurrency())));
+  tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : threads);
+
+  Renderer renderer(options.width, options.height);
+  std::optional<VideoEncoder> video;
+  if (video_file) video.emplace(video_file->temporary_path(), options.width, options.height, fps);
+  std::optional<ContactSheet> sheet;
+  if (sheet_file) sheet.emplace(frames, options.width, options.height);
+
+  // A frame is 1/fps of scene time, however many steps that is.
+  const double frame_dt = 1.0 / fps;
+  const auto steps_per_frame = static_cast<int>(std::min(1e6, std::ceil(frame_dt / scene.dt))) + 1;
+  World world(std::move(scene), {.threads = threads, .max_steps_per_advance = steps_per_frame});
+
+  RenderProgress progress(out, frames, isatty(fileno(out)) != 0);
+  std::vector<SpriteLayer> layers;
+  std::vector<Plane> grounds;
+  Totals totals;
+  const auto start = Clock::now();
+  for (std::uint64_t i = 0; i < frames; ++i) {
+    auto t = Clock::now();
+    world.advance(frame_dt);
+    totals.simulate += seconds_since(t);
+    totals.last_particles = live_particles(world);
+    totals.peak_particles = std::max(totals.peak_particles, totals.last_particles);
+
+    t = Clock::now();
+    const Image* image = nullptr;
+    arena.execute([&] { image = &renderer.render(world_render_scene(world, layers, grounds)); });
+    totals.draw += seconds_since(t);
+
+    t = Clock::now();
+    const fs::path name = names(i);
+    AtomicOutputFile frame_file(name);
+    write_png(frame_file.stream(), *image, name);
+    frame_file.commit();
+    if (video) video->write(*image);
+    if (sheet) sheet->add(i, *image);
+    totals.write += seconds_since(t);
+    progress.update(i + 1, seconds_since(start));
+  }
+  progress.finish();
+
+  if (video) {
+    video->finish();
+    video_file->commit();
+  }
+  if (sheet) {
+    write_png(sheet_file->stream(), sheet->image(), *options.contact_sheet);
+    sheet_file->commit();
+  }
+  print_summary(out, options, names, frames, fps, totals, seconds_since(start), arena.max_concurrency());
+}
+
+}  // namespace plume::cli

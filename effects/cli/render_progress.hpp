@@ -1,0 +1,26 @@
+#pragma once
+// How far a render has got: on a terminal a bar redrawn in place with the frame count,
+// the rate and the time left; otherwise (a log, a pipe) a plain line at every tenth.
+#include <cstdint>
+#include <cstdio>
+
+namespace plume::cli {
+
+class RenderProgress {
+ public:
+  RenderProgress(std::FILE* out, std::uint64_t total, bool terminal);
+
+  // `done` frames of the total are rendered after `seconds` of wall time.
+  void update(std::uint64_t done, double seconds);
+  // Ends the bar's line (a terminal only).
+  void finish();
+
+ private:
+  std::FILE* out_;
+  std::uint64_t total_;
+  bool terminal_;
+  std::uint64_t next_tenth_ = 1;
+  double last_drawn_ = -1.0;
+};
+
+}  // namespace plume::cli

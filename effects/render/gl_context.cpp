@@ -1,0 +1,44 @@
+#include "effects/render/gl_context.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/glcorearb.h>
+#include <GL/osmesa.h>
+
+#include <string>
+
+#include "effects/render/render_error.hpp"
+
+namespace plume {
+
+GlContext::GlContext(int width, int height) : width_(width), height_(height) {
+  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
+    throw RenderError("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                      " is outside 1x1 to " + std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide));
+  }
+  framebuffer_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            4,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            5,
+                            0};
+  context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (context_ == nullptr) throw RenderError("OSMesa could not create an OpenGL 4.5 core-profile context");
+  if (!OSMesaMakeCurrent(context_, framebuffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+    OSMesaDestroyContext(context_);
+    throw RenderError("OSMesa could not make its context current");
+  }
+  // Top row first, as images are stored.
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
+}
+
+GlContext::~GlContext() { OSMesaDestroyContext(context_); }
+
+void GlContext::finish() const { glFinish(); }
+
+}  // namespace plume

@@ -1,0 +1,76 @@
+#include "effects/render/png_file.hpp"
+
+#include <png.h>
+
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "effects/render/render_error.hpp"
+
+namespace plume {
+
+namespace {
+
+// zlib's level 2 writes a frame several times faster than the default 6, for files a
+// tenth or so larger: a clip is hundreds of frames.
+constexpr int kCompressionLevel = 2;
+constexpr std::size_t kMessageSize = 256;
+
+extern "C" void on_png_error(png_structp png, png_const_charp text) {
+  char* message = static_cast<char*>(png_get_error_ptr(png));
+  std::snprintf(message, kMessageSize, "%s", text);
+  png_longjmp(png, 1);
+}
+
+extern "C" void on_png_warning(png_structp, png_const_charp) {}
+
+// libpng reports errors by longjmp back here: this function holds no object with a
+// destructor, so the jump skips nothing. Returns false with `message` set on failure.
+bool encode(std::FILE* file, const Image& image, char* message) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, message, on_png_error, on_png_warning);
+  if (png == nullptr) return false;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr || setjmp(png_jmpbuf(png)) != 0) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_compression_level(png, kCompressionLevel);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y) png_write_row(png, image.pixel(0, y));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
+void write_png(std::FILE* file, const Image& image, const std::filesystem::path& name) {
+  char message[kMessageSize] = "out of memory";
+  if (!encode(file, image, message)) throw RenderError("cannot write PNG \"" + name.string() + "\": " + message);
+}
+
+Image read_png(const std::filesystem::path& path) {
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_file(&png, path.c_str()) == 0) {
+    const std::string message = png.message;
+    png_image_free(&png);
+    throw RenderError("cannot read PNG \"" + path.string() + "\": " + message);
+  }
+  png.format = PNG_FORMAT_RGB;
+  Image image(static_cast<int>(png.width), static_cast<int>(png.height));
+  if (png_image_finish_read(&png, nullptr, image.rgb.data(), 0, nullptr) == 0) {
+    const std::string message = png.message;
+    png_image_free(&png);
+    throw RenderError("cannot read PNG \"" + path.string() + "\": " + message);
+  }
+  return image;
+}
+
+}  // namespace plume

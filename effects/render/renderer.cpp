@@ -1,0 +1,359 @@
+#include "effects/render/renderer.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/glcorearb.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <string>
+
+#include "effects/render/depth_sort.hpp"
+#include "effects/render/shaders.hpp"
+#include "effects/render/view_transform.hpp"
+
+namespace plume {
+namespace {
+
+// Particles per task in the parallel key and gather loops: big enough that a task
+// outweighs its scheduling, small enough to balance two to sixteen cores on 100,000 keys.
+constexpr std::size_t kGrain = 16384;
+
+// Springs' line vertices carry the first seven: position and colour.
+constexpr GLuint kLineFloats = 7;
+
+constexpr std::array<Attribute, 8> kColumns = {Attribute::px,   Attribute::py,    Attribute::pz,
+                                               Attribute::red,  Attribute::green, Attribute::blue,
+                                               Attribute::alpha, Attribute::size};
+
+std::string with_attributes(std::string_view body) {
+  std::string source(shaders::kParticleAttributes);
+  source += body;
+  return source;
+}
+
+// Ascending order of the result is descending order of depth: back to front. Flipping the
+// sign bit orders non-negative floats as integers; flipping all bits orders the negative.
+std::uint32_t back_to_front(float depth) {
+  const auto bits = std::bit_cast<std::uint32_t>(-depth);
+  return (bits & 0x80000000u) != 0 ? ~bits : bits | 0x80000000u;
+}
+
+float default_value(const RenderStyle& style, std::size_t column) {
+  if (column < 3) return 0.0f;
+  return column < 7 ? style.default_colour[column - 3] : style.default_size;
+}
+
+// A patch of a plane around the foot of the camera's target on it, big enough to reach the
+// horizon of a typical scene.
+struct GroundPatch {
+  std::array<float, 20> vertices;  // four corners: x, y, z, u, v
+  float extent;
+};
+
+GroundPatch ground_patch(const Plane& plane, const ViewTransform& view, const Vec3f& target) {
+  const Vec3f n = plane.normal;
+  const Vec3f foot = view.eye - n * (view.eye - plane.point).dot(n);
+  const Vec3f centre = target - n * (target - plane.point).dot(n);
+  const float height = (view.eye - plane.point).dot(n);
+  const float extent = std::max(40.0f, 4.0f * std::abs(height) + 2.0f * (centre - foot).norm());
+  const Vec3f helper = std::abs(n.x()) < 0.9f ? Vec3f::UnitX() : Vec3f::UnitY();
+  const Vec3f u = n.cross(helper).normalized();
+  const Vec3f v = n.cross(u);
+  GroundPatch patch{{}, extent};
+  const float corners[4][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
+  for (int c = 0; c < 4; ++c) {
+    const float a = corners[c][0] * extent, b = corners[c][1] * extent;
+    const Vec3f p = centre + a * u + b * v;
+    float* out = patch.vertices.data() + c * 5;
+    out[0] = p.x();
+    out[1] = p.y();
+    out[2] = p.z();
+    // Grid coordinates in metres from the whole metre of the plane nearest the patch's
+    // centre: the grid stays on the plane's own metres and the fade centres on the patch.
+    out[3] = (p - plane.point).dot(u) - std::round((centre - plane.point).dot(u));
+    out[4] = (p - plane.point).dot(v) - std::round((centre - plane.point).dot(v));
+  }
+  return patch;
+}
+
+void set_view(const GlProgram& program, const ViewTransform& view) {
+  glUniformMatrix4fv(program.uniform("view_projection"), 1, GL_FALSE, view.view_projection.data());
+}
+
+}  // namespace
+
+// An alpha layer the sorted sprites are gathered from: where its numbering starts, and its
+// columns (null where the pool lacks one: the default).
+struct Renderer::Source {
+  std::size_t start;
+  std::array<const float*, kAttributes> columns;
+};
+
+Renderer::Renderer(int width, int height, RenderStyle style)
+    : context_(width, height),
+      style_(style),
+      sprites_("sprite", with_attributes(shaders::kSpriteVertexBody), shaders::kSpriteFragment),
+      lines_("spring", with_attributes(shaders::kLineVertexBody), shaders::kLineFragment),
+      ground_("ground", shaders::kGroundVertex, shaders::kGroundFragment),
+      image_(width, height) {
+  GLfloat range[2] = {1.0f, 1.0f};
+  glGetFloatv(GL_POINT_SIZE_RANGE, range);
+  max_point_pixels_ = range[1];
+
+  glGenVertexArrays(1, &particle_vao_);
+  glBindVertexArray(particle_vao_);
+  glGenBuffers(kAttributes, columns_.data());
+  for (GLuint a = 0; a < kAttributes; ++a) {
+    glBindBuffer(GL_ARRAY_BUFFER, columns_[a]);
+    glVertexAttribPointer(a, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(a);
+  }
+
+  // Line vertices interleave the first seven particle attributes; a spring has no size.
+  glGenVertexArrays(1, &line_vao_);
+  glBindVertexArray(line_vao_);
+  glGenBuffers(1, &line_vertices_);
+  glBindBuffer(GL_ARRAY_BUFFER, line_vertices_);
+  for (GLuint a = 0; a < kLineFloats; ++a) {
+    glVertexAttribPointer(a, 1, GL_FLOAT, GL_FALSE, kLineFloats * sizeof(float),
+                          reinterpret_cast<const void*>(a * sizeof(float)));
+    glEnableVertexAttribArray(a);
+  }
+
+  glGenVertexArrays(1, &ground_vao_);
+  glBindVertexArray(ground_vao_);
+  glGenBuffers(1, &ground_vertices_);
+  glBindBuffer(GL_ARRAY_BUFFER, ground_vertices_);
+  glBufferData(GL_ARRAY_BUFFER, sizeof(GroundPatch::vertices), nullptr, GL_STREAM_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<const void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(0);
+  glEnableVertexAttribArray(1);
+
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glEnable(GL_BLEND);
+  glDepthFunc(GL_LESS);
+  glViewport(0, 0, width, height);
+}
+
+Renderer::~Renderer() {
+  glDeleteBuffers(kAttributes, columns_.data());
+  glDeleteBuffers(1, &line_vertices_);
+  glDeleteBuffers(1, &ground_vertices_);
+  glDeleteVertexArrays(1, &particle_vao_);
+  glDeleteVertexArrays(1, &line_vao_);
+  glDeleteVertexArrays(1, &ground_vao_);
+}
+
+const Image& Renderer::render(const RenderScene& scene) {
+  const ViewTransform view = view_transform(scene.camera, width(), height());
+  sort_alpha(scene, view);
+  upload(scene);
+
+  glClearColor(style_.background[0], style_.background[1], style_.background[2], 1.0f);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // Depth is tested only where something wrote it: testing costs llvmpipe a read per
+  // fragment, and sprites alone never hide one another.
+  glEnable(GL_DEPTH_TEST);
+  draw_grounds(scene, view);
+  const bool depth_written = draw_springs(scene, view) || !scene.grounds.empty();
+  draw_sprites(view, depth_written);
+  read_back();
+  return image_;
+}
+
+void Renderer::sort_alpha(const RenderScene& scene, const ViewTransform& view) {
+  sorted_ = 0;
+  additive_ = 0;
+  for (const SpriteLayer& layer : scene.layers) {
+    (layer.blend == BlendMode::alpha ? sorted_ : additive_) += layer.pool->alive();
+  }
+  if (sorted_ == 0) return;
+  if (keys_.size() < sorted_) {
+    keys_.resize(sorted_);
+    for (std::vector<float>& column : staging_) column.resize(sorted_);
+  }
+
+  // Keys: depth along the line of sight, back to front, over the alpha layers' particles
+  // numbered one after another.
+  std::size_t first = 0;
+  for (const SpriteLayer& layer : scene.layers) {
+    if (layer.blend != BlendMode::alpha) continue;
+    const ParticlePool& pool = *layer.pool;
+    const float* x = pool.column(Attribute::px);
+    const float* y = pool.column(Attribute::py);
+    const float* z = pool.column(Attribute::pz);
+    std::uint64_t* keys = keys_.data() + first;
+    const std::uint64_t base = first;
+    const Vec3f eye = view.eye, forward = view.forward;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pool.alive(), kGrain),
+                      [=](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                          const float depth = (x[i] - eye.x()) * forward.x() + (y[i] - eye.y()) * forward.y() +
+                                              (z[i] - eye.z()) * forward.z();
+                          keys[i] = (std::uint64_t{back_to_front(depth)} << 32) | (base + i);
+                        }
+                      });
+    first += pool.alive();
+  }
+  depth_sort_.sort(std::span<std::uint64_t>(keys_.data(), sorted_));
+
+  // Gather every attribute in sorted order.
+  std::vector<Source>& sources = sources_;
+  sources.clear();
+  first = 0;
+  for (const SpriteLayer& layer : scene.layers) {
+    if (layer.blend != BlendMode::alpha) continue;
+    Source source{first, {}};
+    for (std::size_t c = 0; c < kAttributes; ++c) {
+      source.columns[c] = layer.pool->has(kColumns[c]) ? layer.pool->column(kColumns[c]) : nullptr;
+    }
+    sources.push_back(source);
+    first += layer.pool->alive();
+  }
+  std::array<float, kAttributes> defaults{};
+  for (std::size_t c = 0; c < kAttributes; ++c) defaults[c] = default_value(style_, c);
+  std::array<float*, kAttributes> out{};
+  for (std::size_t c = 0; c < kAttributes; ++c) out[c] = staging_[c].data();
+  const std::uint64_t* keys = keys_.data();
+  const Source* source_list = sources.data();
+  const std::size_t source_count = sources.size();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sorted_, kGrain), [=](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const auto j = static_cast<std::size_t>(keys[k] & 0xffffffffu);
+      std::size_t s = source_count - 1;
+      while (source_list[s].start > j) --s;
+      const std::size_t i = j - source_list[s].start;
+      for (std::size_t c = 0; c < kAttributes; ++c) {
+        const float* column = source_list[s].columns[c];
+        out[c][k] = column != nullptr ? column[i] : defaults[c];
+      }
+    }
+  });
+}
+
+void Renderer::upload(const RenderScene& scene) {
+  const std::size_t total = sorted_ + additive_;
+  if (total > capacity_) {
+    capacity_ = std::max(total, 2 * capacity_);
+    for (GLuint buffer : columns_) {
+      glBindBuffer(GL_ARRAY_BUFFER, buffer);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity_ * sizeof(float)), nullptr, GL_STREAM_DRAW);
+    }
+  }
+  for (std::size_t c = 0; c < kAttributes; ++c) {
+    glBindBuffer(GL_ARRAY_BUFFER, columns_[c]);
+    if (sorted_ > 0) {
+      glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(sorted_ * sizeof(float)), staging_[c].data());
+    }
+    std::size_t offset = sorted_;
+    for (const SpriteLayer& layer : scene.layers) {
+      const ParticlePool& pool = *layer.pool;
+      const std::size_t n = pool.alive();
+      if (layer.blend != BlendMode::additive || n == 0) continue;
+      const float* data = nullptr;
+      if (pool.has(kColumns[c])) {
+        data = pool.column(kColumns[c]);
+      } else {
+        if (fill_.size() < n) fill_.resize(n);
+        std::fill_n(fill_.begin(), n, default_value(style_, c));
+        data = fill_.data();
+      }
+      glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offset * sizeof(float)),
+                      static_cast<GLsizeiptr>(n * sizeof(float)), data);
+      offset += n;
+    }
+  }
+}
+
+void Renderer::draw_grounds(const RenderScene& scene, const ViewTransform& view) {
+  if (scene.grounds.empty()) return;
+  ground_.use();
+  set_view(ground_, view);
+  glUniform3f(ground_.uniform("tint"), style_.ground_tint[0], style_.ground_tint[1], style_.ground_tint[2]);
+  glBindVertexArray(ground_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, ground_vertices_);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_TRUE);
+  for (const Plane& plane : scene.grounds) {
+    // Planes are one-sided: seen from behind, the eye is inside the solid.
+    if ((view.eye - plane.point).dot(plane.normal) <= 0.0f) continue;
+    const GroundPatch patch = ground_patch(plane, view, scene.camera.target);
+    glUniform1f(ground_.uniform("extent"), patch.extent);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof patch.vertices, patch.vertices.data());
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  }
+}
+
+bool Renderer::draw_springs(const RenderScene& scene, const ViewTransform& view) {
+  line_data_.clear();
+  for (const SpriteLayer& layer : scene.layers) {
+    if (layer.springs == nullptr) continue;
+    const ParticlePool& pool = *layer.pool;
+    const std::size_t n = pool.alive();
+    std::array<const float*, kLineFloats> columns{};
+    for (std::size_t c = 0; c < kLineFloats; ++c) columns[c] = pool.has(kColumns[c]) ? pool.column(kColumns[c]) : nullptr;
+    for (const DampedSpring& s : layer.springs->springs()) {
+      if (s.a >= n || s.b >= n) continue;
+      for (const std::uint32_t end : {s.a, s.b}) {
+        for (std::size_t c = 0; c < kLineFloats; ++c) {
+          line_data_.push_back(columns[c] != nullptr ? columns[c][end] : default_value(style_, c));
+        }
+      }
+    }
+  }
+  if (line_data_.empty()) return false;
+  lines_.use();
+  set_view(lines_, view);
+  glBindVertexArray(line_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, line_vertices_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(line_data_.size() * sizeof(float)), line_data_.data(),
+               GL_STREAM_DRAW);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_TRUE);
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(line_data_.size() / kLineFloats));
+  return true;
+}
+
+void Renderer::draw_sprites(const ViewTransform& view, bool depth_written) {
+  if (sorted_ + additive_ == 0) return;
+  sprites_.use();
+  set_view(sprites_, view);
+  glUniform3f(sprites_.uniform("eye"), view.eye.x(), view.eye.y(), view.eye.z());
+  glUniform1f(sprites_.uniform("pixels_per_metre"), view.pixels_per_metre);
+  glUniform1f(sprites_.uniform("min_pixels"), style_.min_pixels);
+  glUniform1f(sprites_.uniform("max_pixels"), max_point_pixels_);
+  glBindVertexArray(particle_vao_);
+  glDepthMask(GL_FALSE);
+  if (!depth_written) glDisable(GL_DEPTH_TEST);
+  // Alpha sprites back to front, then additive light, which adds up in any order.
+  if (sorted_ > 0) {
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(sorted_));
+  }
+  if (additive_ > 0) {
+    glBlendFunc(GL_ONE, GL_ONE);
+    glDrawArrays(GL_POINTS, static_cast<GLint>(sorted_), static_cast<GLsizei>(additive_));
+  }
+}
+
+void Renderer::read_back() {
+  context_.finish();
+  // Serial: a few milliseconds at 1280x720, and parallel it would leave oneTBB's workers
+  // spinning into the next frame while llvmpipe's own threads want the cores.
+  const std::uint8_t* rgba = context_.pixels();
+  std::uint8_t* rgb = image_.rgb.data();
+  const std::size_t pixels = static_cast<std::size_t>(width()) * static_cast<std::size_t>(height());
+  for (std::size_t i = 0; i < pixels; ++i) {
+    rgb[3 * i] = rgba[4 * i];
+    rgb[3 * i + 1] = rgba[4 * i + 1];
+    rgb[3 * i + 2] = rgba[4 * i + 2];
+  }
+}
+
+}  // namespace plume

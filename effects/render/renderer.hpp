@@ -1,0 +1,89 @@
+#pragma once
+// The off-screen particle renderer: point sprites on an OSMesa core-profile context.
+//
+// A frame: clear to the background; draw the ground planes faintly, with depth; draw every
+// spring as a line, with depth; draw the alpha-blended sprites of every alpha layer together,
+// sorted back to front (premultiplied: ONE, ONE_MINUS_SRC_ALPHA); then the additive sprites
+// (ONE, ONE), whose order does not matter. Sprites test depth but do not write it, so the
+// ground and cloth hide what is behind them while sprites never hide one another.
+//
+// Pools upload column by column into eight GL buffers, one per attribute. Additive layers
+// go straight from their pools' columns. Alpha sprites of every alpha layer are depth
+// sorted together, in parallel (oneTBB, in the caller's task arena: DepthSort), over 64-bit
+// keys, depth above and index below, so the order, and the frame, is the same at any
+// thread count; they are then gathered in that order into staging columns, so
+// that both kinds draw with one unindexed call each (llvmpipe fetches indexed points far
+// more slowly). Springs are gathered into a small line buffer of their own. Buffers and
+// scratch grow to the largest frame seen and are then reused.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "effects/render/depth_sort.hpp"
+#include "effects/render/gl_context.hpp"
+#include "effects/render/gl_program.hpp"
+#include "effects/render/image.hpp"
+#include "effects/render/render_scene.hpp"
+#include "effects/render/view_transform.hpp"
+
+namespace plume {
+
+struct RenderStyle {
+  std::array<float, 3> background{0.02f, 0.025f, 0.045f};
+  std::array<float, 3> ground_tint{0.55f, 0.6f, 0.7f};
+  // The look of particles whose pool has no colour or size columns (a "particles" effect).
+  std::array<float, 4> default_colour{0.75f, 0.85f, 1.0f, 1.0f};
+  float default_size = 0.08f;  // metres
+  float min_pixels = 1.5f;     // the smallest sprite drawn, in pixels
+};
+
+class Renderer {
+ public:
+  // Throws RenderError when the context or the shaders cannot be made.
+  Renderer(int width, int height, RenderStyle style = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Draws the scene and reads it back; the image stays valid until the next render().
+  const Image& render(const RenderScene& scene);
+
+  [[nodiscard]] int width() const noexcept { return context_.width(); }
+  [[nodiscard]] int height() const noexcept { return context_.height(); }
+
+ private:
+  static constexpr std::size_t kAttributes = 8;
+  struct Source;
+
+  void sort_alpha(const RenderScene& scene, const ViewTransform& view);
+  void upload(const RenderScene& scene);
+  void draw_grounds(const RenderScene& scene, const ViewTransform& view);
+  bool draw_springs(const RenderScene& scene, const ViewTransform& view);
+  void draw_sprites(const ViewTransform& view, bool depth_written);
+  void read_back();
+
+  GlContext context_;
+  RenderStyle style_;
+  GlProgram sprites_;
+  GlProgram lines_;
+  GlProgram ground_;
+  float max_point_pixels_ = 1.0f;
+  unsigned particle_vao_ = 0;
+  std::array<unsigned, kAttributes> columns_{};
+  unsigned line_vao_ = 0;
+  unsigned line_vertices_ = 0;
+  unsigned ground_vao_ = 0;
+  unsigned ground_vertices_ = 0;
+  std::size_t capacity_ = 0;  // particles each column buffer holds
+  std::size_t sorted_ = 0;    // alpha sprites this frame, first in the buffers
+  std::size_t additive_ = 0;  // additive sprites this frame, after them
+  std::vector<float> fill_;   // a column a pool lacks, filled with its default
+  std::vector<std::uint64_t> keys_;  // depth sort: back-to-front depth, then index
+  DepthSort depth_sort_;
+  std::array<std::vector<float>, kAttributes> staging_;  // alpha sprites, sorted
+  std::vector<float> line_data_;  // two vertices a spring: x, y, z, r, g, b, a
+  std::vector<Source> sources_;   // the alpha layers the sorted sprites are gathered from
+  Image image_;
+};
+
+}  // namespace plume

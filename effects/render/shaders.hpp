@@ -1,0 +1,110 @@
+#pragma once
+// The renderer's GLSL (3.30 core). Particle attributes come straight from a pool's SoA
+// columns, one float each, at locations 0-7: px, py, pz, red, green, blue, alpha, size.
+// Every fragment leaves premultiplied colour (rgb * a, a), so one output serves additive
+// blending (ONE, ONE) and back-to-front alpha blending (ONE, ONE_MINUS_SRC_ALPHA).
+#include <string_view>
+
+namespace plume::shaders {
+
+inline constexpr std::string_view kParticleAttributes = R"(#version 330 core
+layout(location = 0) in float px;
+layout(location = 1) in float py;
+layout(location = 2) in float pz;
+layout(location = 3) in float red;
+layout(location = 4) in float green;
+layout(location = 5) in float blue;
+layout(location = 6) in float alpha;
+layout(location = 7) in float size;
+uniform mat4 view_projection;
+)";
+
+// Point sprites: a sprite of world diameter `size` at eye distance w covers
+// size * pixels_per_metre / w pixels. Below min_pixels it keeps min_pixels and its alpha
+// scales with its diameter over min_pixels, so far particles neither shimmer nor vanish:
+// scaled with the area, a spark 40 m off would fade to a tenth, where an eye still sees a
+// point of light.
+// Depth is taken at the sprite's front, half its size towards the eye, so a flake resting
+// on the ground is not cut in half by it.
+inline constexpr std::string_view kSpriteVertexBody = R"(
+uniform vec3 eye;
+uniform float pixels_per_metre;
+uniform float min_pixels;
+uniform float max_pixels;
+out vec4 light;
+void main() {
+  vec3 p = vec3(px, py, pz);
+  vec4 clip = view_projection * vec4(p, 1.0);
+  vec3 to_eye = eye - p;
+  float eye_distance = max(length(to_eye), 1e-6);
+  vec4 front = view_projection * vec4(p + to_eye * min(0.5 * size / eye_distance, 0.5), 1.0);
+  gl_Position = vec4(clip.xy, front.z / front.w * clip.w, clip.w);
+  float pixels = size * pixels_per_metre / max(clip.w, 1e-6);
+  float drawn = clamp(pixels, min_pixels, max_pixels);
+  float cover = min(1.0, pixels / drawn);
+  gl_PointSize = drawn;
+  float a = clamp(alpha, 0.0, 1.0) * cover;
+  light = vec4(vec3(red, green, blue) * a, a);
+}
+)";
+
+// A soft round sprite: (1 - r^2)^2 is 1 at the centre and falls to 0 with zero slope at
+// the rim, so overlapping sprites blend without hard edges.
+inline constexpr std::string_view kSpriteFragment = R"(#version 330 core
+in vec4 light;
+out vec4 colour;
+void main() {
+  vec2 p = 2.0 * gl_PointCoord - 1.0;
+  float r2 = dot(p, p);
+  if (r2 >= 1.0) discard;
+  float falloff = (1.0 - r2) * (1.0 - r2);
+  colour = light * falloff;
+}
+)";
+
+// Springs as lines in their particles' colour.
+inline constexpr std::string_view kLineVertexBody = R"(
+out vec4 light;
+void main() {
+  gl_Position = view_projection * vec4(px, py, pz, 1.0);
+  float a = 0.8 * clamp(alpha, 0.0, 1.0);
+  light = vec4(vec3(red, green, blue) * a, a);
+}
+)";
+
+inline constexpr std::string_view kLineFragment = R"(#version 330 core
+in vec4 light;
+out vec4 colour;
+void main() { colour = light; }
+)";
+
+// A ground plane: a faint sheet with a one-metre grid, fading out towards the edge of its
+// patch. Grid lines thinner than a pixel fade away rather than alias into moire.
+inline constexpr std::string_view kGroundVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec2 plane_uv;
+uniform mat4 view_projection;
+out vec2 uv;
+void main() {
+  gl_Position = view_projection * vec4(position, 1.0);
+  uv = plane_uv;
+}
+)";
+
+inline constexpr std::string_view kGroundFragment = R"(#version 330 core
+in vec2 uv;
+uniform float extent;
+uniform vec3 tint;
+out vec4 colour;
+void main() {
+  vec2 width = max(fwidth(uv), vec2(1e-6));
+  vec2 to_line = 0.5 - abs(fract(uv) - 0.5);
+  vec2 on_line = 1.0 - clamp(to_line / width, 0.0, 1.0);
+  float line = max(on_line.x, on_line.y) * (1.0 - smoothstep(0.15, 0.5, max(width.x, width.y)));
+  float fade = 1.0 - smoothstep(0.35 * extent, extent, length(uv));
+  float a = fade * (0.12 + 0.3 * line);
+  colour = vec4(tint * a, a);
+}
+)";
+
+}  // namespace plume::shaders
