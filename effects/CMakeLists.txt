@@ -15,6 +15,7 @@ add_library(plume_effects
   particles_effect.cpp
   physics_parsers.cpp
   preset_catalogue.cpp
+  program_on_path.cpp
   scene.cpp
   smoke_preset.cpp
   snow_preset.cpp
@@ -54,6 +55,7 @@ add_executable(plume
   cli/check_command.cpp
   cli/csv_dump.cpp
   cli/effects_command.cpp
+  cli/option_values.cpp
   cli/render_arguments.cpp
   cli/render_command.cpp
   cli/render_progress.cpp

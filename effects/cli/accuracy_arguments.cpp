@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "effects/cli/option_values.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/closest_match.hpp"
 #include "systems/reference/reference_problems.hpp"
@@ -13,19 +14,6 @@ namespace plume::cli {
 namespace {
 
 constexpr int kMaxRepeats = 1000;
-
-std::string quoted(std::string_view text) {
-  std::string out = "\"";
-  out += text;
-  out += '"';
-  return out;
-}
-
-// " (did you mean "x"?)" when `word` looks like a misspelt candidate.
-std::string suggestion(std::string_view word, std::span<const std::string_view> candidates) {
-  const auto match = closest_match(word, candidates);
-  return match ? " (did you mean " + quoted(*match) + "?)" : "";
-}
 
 // "a,b,c" as its items; an empty item is an error.
 std::vector<std::string_view> items(std::string_view option, std::string_view text) {
@@ -39,16 +27,6 @@ std::vector<std::string_view> items(std::string_view option, std::string_view te
     if (comma == std::string_view::npos) return out;
     start = comma + 1;
   }
-}
-
-double positive_number(std::string_view option, std::string_view text) {
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  // from_chars reads "inf" and "nan" too: neither is a step, a tolerance or a time.
-  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || !(value > 0.0)) {
-    throw UsageError(std::string(option) + ": expected a positive number, got " + quoted(text));
-  }
-  return value;
 }
 
 std::vector<double> positive_numbers(std::string_view option, std::string_view text) {
@@ -90,11 +68,6 @@ int repeats_value(std::string_view option, std::string_view text) {
                      ", got " + quoted(text));
   }
   return value;
-}
-
-std::string file_value(std::string_view option, std::string_view text) {
-  if (text.empty()) throw UsageError(std::string(option) + ": expected a file name");
-  return std::string(text);
 }
 
 struct Option {

@@ -10,6 +10,7 @@
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/cli/work_precision_plot.hpp"
+#include "effects/program_on_path.hpp"
 #include "effects/closest_match.hpp"
 #include "effects/tableau_file.hpp"
 #include "systems/reference/accuracy_study.hpp"
@@ -133,7 +134,7 @@ void accuracy(const AccuracyOptions& options, std::FILE* out) {
   // Outputs are checked before the study runs, so a bad path fails at once.
   std::optional<AtomicOutputFile> csv;
   if (options.csv) csv.emplace(*options.csv);
-  if (options.plot && !gnuplot_available()) {
+  if (options.plot && !program_on_path("gnuplot")) {
     throw OutputError("--plot needs the gnuplot program, which is not on PATH (on Debian: apt-get install gnuplot-nox)");
   }
   if (options.plot) AtomicOutputFile probe(*options.plot);  // the folder is writable

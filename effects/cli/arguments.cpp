@@ -5,50 +5,13 @@
 #include <cmath>
 #include <string>
 
+#include "effects/cli/option_values.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/closest_match.hpp"
 #include "effects/world_options.hpp"
 
 namespace plume::cli {
 namespace {
-
-std::string quoted(std::string_view text) { return "\"" + std::string(text) + "\""; }
-
-// " (did you mean "x"?)" when `word` looks like a misspelt candidate.
-template <std::size_t N>
-std::string suggestion(std::string_view word, const std::array<std::string_view, N>& candidates) {
-  const auto match = closest_match(word, candidates);
-  return match ? " (did you mean " + quoted(*match) + "?)" : "";
-}
-
-// The whole of `text` as an unsigned integer.
-std::optional<std::uint64_t> to_unsigned(std::string_view text) {
-  std::uint64_t value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
-  return value;
-}
-
-std::uint64_t unsigned_value(std::string_view option, std::string_view text) {
-  const auto value = to_unsigned(text);
-  if (!value) throw UsageError(std::string(option) + ": expected a non-negative integer, got " + quoted(text));
-  return *value;
-}
-
-std::uint64_t positive_value(std::string_view option, std::string_view text) {
-  const auto value = to_unsigned(text);
-  if (!value || *value == 0) throw UsageError(std::string(option) + ": expected a positive integer, got " + quoted(text));
-  return *value;
-}
-
-int threads_value(std::string_view option, std::string_view text) {
-  const auto value = to_unsigned(text);
-  if (!value || *value > static_cast<std::uint64_t>(kMaxThreads)) {
-    throw UsageError(std::string(option) + ": expected a thread count from 0 (all cores) to " +
-                     std::to_string(kMaxThreads) + ", got " + quoted(text));
-  }
-  return static_cast<int>(*value);
-}
 
 double seconds_value(std::string_view option, std::string_view text) {
   double value = 0.0;

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "effects/cli/option_values.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/closest_match.hpp"
 #include "effects/render/gl_context.hpp"
@@ -14,30 +15,6 @@ namespace {
 
 // A clip longer than a day of frames at 60 fps is a typo, not a clip.
 constexpr std::uint64_t kMaxFrames = 5'184'000;
-
-std::string quoted(std::string_view text) {
-  std::string out = "\"";
-  out += text;
-  out += '"';
-  return out;
-}
-
-std::optional<std::uint64_t> to_unsigned(std::string_view text) {
-  std::uint64_t value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
-  return value;
-}
-
-double positive_number(std::string_view option, std::string_view text) {
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  // from_chars reads "inf" and "nan" too: neither is a length or a rate.
-  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || !(value > 0.0)) {
-    throw UsageError(std::string(option) + ": expected a positive number, got " + quoted(text));
-  }
-  return value;
-}
 
 std::uint64_t frames_value(std::string_view option, std::string_view text) {
   const auto value = to_unsigned(text);
@@ -60,20 +37,6 @@ void size_value(RenderOptions& o, std::string_view option, std::string_view text
   }
   o.width = static_cast<int>(*w);
   o.height = static_cast<int>(*h);
-}
-
-int threads_value(std::string_view option, std::string_view text) {
-  const auto value = to_unsigned(text);
-  if (!value || *value > static_cast<std::uint64_t>(kMaxThreads)) {
-    throw UsageError(std::string(option) + ": expected a thread count from 0 (all cores) to " +
-                     std::to_string(kMaxThreads) + ", got " + quoted(text));
-  }
-  return static_cast<int>(*value);
-}
-
-std::string file_value(std::string_view option, std::string_view text) {
-  if (text.empty()) throw UsageError(std::string(option) + ": expected a file name");
-  return std::string(text);
 }
 
 struct Option {

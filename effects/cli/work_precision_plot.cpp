@@ -135,21 +135,6 @@ int run_gnuplot(const std::string& script_file) {
 
 }  // namespace
 
-bool gnuplot_available() {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return false;
-  std::string_view dirs(path);
-  while (true) {
-    const std::size_t colon = dirs.find(':');
-    const std::string_view dir = dirs.substr(0, colon);
-    // An empty PATH entry is the current folder.
-    const std::filesystem::path program = std::filesystem::path(dir.empty() ? "." : dir) / "gnuplot";
-    if (access(program.c_str(), X_OK) == 0) return true;
-    if (colon == std::string_view::npos) return false;
-    dirs.remove_prefix(colon + 1);
-  }
-}
-
 void plot_work_precision(const std::filesystem::path& png, const StudyPlan& plan, const StudyResult& result) {
   AtomicOutputFile image(png);
   // The script goes into a second temporary next to the image, removed whatever happens.

@@ -9,9 +9,6 @@
 
 namespace plume::cli {
 
-// Whether a gnuplot program is on PATH.
-bool gnuplot_available();
-
 // Draws the diagram as a PNG into `png` (written as gnuplot finishes). Throws OutputError
 // when gnuplot cannot be started or fails.
 void plot_work_precision(const std::filesystem::path& png, const StudyPlan& plan, const StudyResult& result);

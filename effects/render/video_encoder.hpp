@@ -13,9 +13,6 @@
 
 namespace plume {
 
-// Whether `program` names an executable file in a folder of PATH.
-bool program_on_path(const std::string& program);
-
 class VideoEncoder {
  public:
   // Starts ffmpeg writing the MP4 to `output` (any name: the container is given, not
