@@ -5,6 +5,7 @@
 #include <string>
 
 #include "effects/named_choice.hpp"
+#include "effects/spring_effect_model.hpp"
 
 namespace plume {
 
@@ -112,12 +113,8 @@ ParticleSystem build_cloth_system(const ClothEffect& effect, const EffectPlaceme
   cloth.bend = p.bend;
   cloth.pinned_corners = p.pinned_corners;
   cloth.pinned_indices = p.pinned;
-  ParticleModel model;
-  model.forces.assign(shared_forces.begin(), shared_forces.end());
-  if (p.gravity != Vec3f::Zero()) model.forces.push_back(Gravity{p.gravity});
-  if (p.drag > 0.0f) model.forces.push_back(Drag{p.drag});
-  model.planes.assign(shared_planes.begin(), shared_planes.end());
-  return make_spring_system(make_cloth(cloth), std::move(model), placement.velocity);
+  return make_spring_system(make_cloth(cloth), spring_effect_model(shared_forces, shared_planes, p.gravity, p.drag),
+                            placement.velocity);
 }
 
 }  // namespace plume

@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "effects/spring_effect_model.hpp"
+
 namespace plume {
 namespace {
 
@@ -53,12 +55,8 @@ ParticleSystem build_jello_system(const JelloEffect& effect, const EffectPlaceme
   jello.structural = p.structural;
   jello.shear = p.shear;
   jello.bend = p.bend;
-  ParticleModel model;
-  model.forces.assign(shared_forces.begin(), shared_forces.end());
-  if (p.gravity != Vec3f::Zero()) model.forces.push_back(Gravity{p.gravity});
-  if (p.drag > 0.0f) model.forces.push_back(Drag{p.drag});
-  model.planes.assign(shared_planes.begin(), shared_planes.end());
-  return make_spring_system(make_jello(jello), std::move(model), placement.velocity);
+  return make_spring_system(make_jello(jello), spring_effect_model(shared_forces, shared_planes, p.gravity, p.drag),
+                            placement.velocity);
 }
 
 }  // namespace plume

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
+#include "effects/cli/option_table.hpp"
 #include "effects/cli/option_values.hpp"
 #include "effects/cli/usage_error.hpp"
-#include "effects/closest_match.hpp"
 #include "systems/reference/reference_problems.hpp"
 
 namespace plume::cli {
@@ -70,53 +70,28 @@ int repeats_value(std::string_view option, std::string_view text) {
   return value;
 }
 
-struct Option {
-  std::string_view name;
-  void (*apply)(AccuracyOptions& options, std::string_view name, std::string_view value);
-};
+using Option = OptionSpec<AccuracyOptions>;
 
 constexpr std::array<Option, 9> kOptions = {{
-    {"--problem", [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.problems = problem_names(n, v); }},
-    {"--method", [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.methods = names(n, v); }},
-    {"--dt", [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.steps = positive_numbers(n, v); }},
-    {"--tol", [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.tolerances = positive_numbers(n, v); }},
-    {"--t-end", [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.t_end = positive_number(n, v); }},
-    {"--tableau", [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.tableau = file_value(n, v); }},
-    {"--csv", [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.csv = file_value(n, v); }},
-    {"--plot", [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.plot = file_value(n, v); }},
-    {"--repeats", [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.repeats = repeats_value(n, v); }},
+    {"--problem", true, [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.problems = problem_names(n, v); }},
+    {"--method", true, [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.methods = names(n, v); }},
+    {"--dt", true, [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.steps = positive_numbers(n, v); }},
+    {"--tol", true, [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.tolerances = positive_numbers(n, v); }},
+    {"--t-end", true, [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.t_end = positive_number(n, v); }},
+    {"--tableau", true, [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.tableau = file_value(n, v); }},
+    {"--csv", true, [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.csv = file_value(n, v); }},
+    {"--plot", true, [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.plot = file_value(n, v); }},
+    {"--repeats", true, [](AccuracyOptions& o, std::string_view n, std::string_view v) { o.repeats = repeats_value(n, v); }},
 }};
 
 }  // namespace
 
 std::optional<AccuracyOptions> parse_accuracy_arguments(std::span<const std::string_view> args) {
-  std::array<std::string_view, kOptions.size() + 1> option_names{};
-  for (std::size_t i = 0; i < kOptions.size(); ++i) option_names[i] = kOptions[i].name;
-  option_names.back() = "--help";
-
   AccuracyOptions options;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view arg = args[i];
-    if (arg == "--help" || arg == "-h") return std::nullopt;
-    if (arg.size() < 2 || arg[0] != '-') throw UsageError("accuracy takes no file argument, got " + quoted(arg));
-    const std::size_t equals = arg.find('=');
-    const std::string_view name = arg.substr(0, equals);
-    const Option* option = nullptr;
-    for (const Option& candidate : kOptions) {
-      if (candidate.name == name) option = &candidate;
-    }
-    if (option == nullptr) {
-      throw UsageError("unknown option " + quoted(name) + suggestion(name, option_names) + " (see plume --help)");
-    }
-    std::string_view value;
-    if (equals != std::string_view::npos) {
-      value = arg.substr(equals + 1);
-    } else {
-      if (i + 1 == args.size()) throw UsageError(std::string(name) + " needs a value");
-      value = args[++i];
-    }
-    option->apply(options, name, value);
-  }
+  const bool read = read_options(args, kOptions, options, [](AccuracyOptions&, std::string_view word) {
+    throw UsageError("accuracy takes no file argument, got " + quoted(word));
+  });
+  if (!read) return std::nullopt;
   return options;
 }
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <string>
 
+#include "effects/cli/option_table.hpp"
 #include "effects/cli/option_values.hpp"
 #include "effects/cli/usage_error.hpp"
-#include "effects/closest_match.hpp"
 #include "effects/world_options.hpp"
 
 namespace plume::cli {
@@ -29,11 +29,7 @@ Integrator integrator_value(std::string_view /*option*/, std::string_view text) 
   return *method;
 }
 
-struct Option {
-  std::string_view name;
-  bool takes_value;
-  void (*apply)(SimulateOptions& options, std::string_view name, std::string_view value);
-};
+using Option = OptionSpec<SimulateOptions>;
 
 constexpr std::array<Option, 8> kSimulateOptions = {{
     {"--steps", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.steps = unsigned_value(n, v); }},
@@ -53,44 +49,15 @@ constexpr std::array<Option, 8> kSimulateOptions = {{
      [](SimulateOptions& o, std::string_view n, std::string_view v) { o.report_every = positive_value(n, v); }},
 }};
 
-constexpr std::array<std::string_view, kSimulateOptions.size() + 1> option_names() {
-  std::array<std::string_view, kSimulateOptions.size() + 1> names{};
-  for (std::size_t i = 0; i < kSimulateOptions.size(); ++i) names[i] = kSimulateOptions[i].name;
-  names.back() = "--help";
-  return names;
-}
-
 Command parse_simulate(std::span<const std::string_view> args) {
   SimulateOptions options;
   bool have_scene = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view arg = args[i];
-    if (arg == "--help" || arg == "-h") return HelpRequest{};
-    if (arg.size() < 2 || arg[0] != '-') {
-      if (have_scene) throw UsageError("simulate takes one scene file, got a second: " + quoted(arg));
-      options.scene = std::string(arg);
-      have_scene = true;
-      continue;
-    }
-    const std::size_t equals = arg.find('=');
-    const std::string_view name = arg.substr(0, equals);
-    const Option* option = nullptr;
-    for (const Option& candidate : kSimulateOptions) {
-      if (candidate.name == name) option = &candidate;
-    }
-    if (option == nullptr) {
-      throw UsageError("unknown option " + quoted(name) + suggestion(name, option_names()) + " (see plume --help)");
-    }
-    std::string_view value;
-    if (equals != std::string_view::npos) {
-      if (!option->takes_value) throw UsageError(std::string(name) + " takes no value");
-      value = arg.substr(equals + 1);
-    } else if (option->takes_value) {
-      if (i + 1 == args.size()) throw UsageError(std::string(name) + " needs a value");
-      value = args[++i];
-    }
-    option->apply(options, name, value);
-  }
+  const bool read = read_options(args, kSimulateOptions, options, [&](SimulateOptions& o, std::string_view word) {
+    if (have_scene) throw UsageError("simulate takes one scene file, got a second: " + quoted(word));
+    o.scene = std::string(word);
+    have_scene = true;
+  });
+  if (!read) return HelpRequest{};
   if (!have_scene) throw UsageError("simulate needs a scene file (see plume --help)");
   if (options.dump_every && !options.dump) throw UsageError("--dump-every needs --dump FILE.csv");
   return options;

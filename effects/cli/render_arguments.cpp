@@ -4,9 +4,9 @@
 #include <charconv>
 #include <cmath>
 
+#include "effects/cli/option_table.hpp"
 #include "effects/cli/option_values.hpp"
 #include "effects/cli/usage_error.hpp"
-#include "effects/closest_match.hpp"
 #include "effects/render/gl_context.hpp"
 #include "effects/world_options.hpp"
 
@@ -39,11 +39,7 @@ void size_value(RenderOptions& o, std::string_view option, std::string_view text
   o.height = static_cast<int>(*h);
 }
 
-struct Option {
-  std::string_view name;
-  bool takes_value;
-  void (*apply)(RenderOptions& options, std::string_view name, std::string_view value);
-};
+using Option = OptionSpec<RenderOptions>;
 
 constexpr std::array<Option, 10> kOptions = {{
     {"--out", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.out = file_value(n, v); }},
@@ -68,40 +64,12 @@ constexpr std::array<Option, 10> kOptions = {{
 }  // namespace
 
 std::optional<RenderOptions> parse_render_arguments(std::span<const std::string_view> args) {
-  std::array<std::string_view, kOptions.size() + 1> option_names{};
-  for (std::size_t i = 0; i < kOptions.size(); ++i) option_names[i] = kOptions[i].name;
-  option_names.back() = "--help";
-
   RenderOptions options;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view arg = args[i];
-    if (arg == "--help" || arg == "-h") return std::nullopt;
-    if (arg.size() < 2 || arg[0] != '-') {
-      if (options.scene) throw UsageError("render takes one scene file, got a second: " + quoted(arg));
-      options.scene = std::string(arg);
-      continue;
-    }
-    const std::size_t equals = arg.find('=');
-    const std::string_view name = arg.substr(0, equals);
-    const Option* option = nullptr;
-    for (const Option& candidate : kOptions) {
-      if (candidate.name == name) option = &candidate;
-    }
-    if (option == nullptr) {
-      const auto match = closest_match(name, std::span<const std::string_view>(option_names));
-      throw UsageError("unknown option " + quoted(name) + (match ? " (did you mean " + quoted(*match) + "?)" : "") +
-                       " (see plume --help)");
-    }
-    std::string_view value;
-    if (equals != std::string_view::npos) {
-      if (!option->takes_value) throw UsageError(std::string(name) + " takes no value");
-      value = arg.substr(equals + 1);
-    } else if (option->takes_value) {
-      if (i + 1 == args.size()) throw UsageError(std::string(name) + " needs a value");
-      value = args[++i];
-    }
-    option->apply(options, name, value);
-  }
+  const bool read = read_options(args, kOptions, options, [](RenderOptions& o, std::string_view word) {
+    if (o.scene) throw UsageError("render takes one scene file, got a second: " + quoted(word));
+    o.scene = std::string(word);
+  });
+  if (!read) return std::nullopt;
   if (options.frames && options.duration) throw UsageError("give --frames or --duration, not both");
   return options;
 }
