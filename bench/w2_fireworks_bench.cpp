@@ -34,7 +34,7 @@ void w2_fireworks_step(benchmark::State& state) {
   Effect effect = build_effect(description, SceneContext{{}, {}, kStep, 1});
   double t = 0.0;
   const auto step = [&] {
-    effect.step(Integrator::euler, t, kStep);
+    effect.step(Integrator::euler, kStep);
     t += kStep;
   };
   arena().execute([&] {

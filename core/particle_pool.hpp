@@ -80,6 +80,8 @@ class ParticlePool {
   // infinite lifetime, white, size 1, and take the next serial numbers.
   SpawnRange spawn(std::size_t count);
 
+  // Removes every particle at once, keeping the columns (and the serial count) for reuse.
+  void clear() noexcept { alive_ = 0; }
   // Marks particle i (< alive()) for removal at the next compact().
   void kill(std::size_t i) noexcept { dying_[i] = 1; }
   [[nodiscard]] bool is_dying(std::size_t i) const noexcept { return dying_[i] != 0; }

@@ -1,9 +1,11 @@
 add_library(plume_effects
+  camera_view.cpp
   closest_match.cpp
   cloth_effect.cpp
   effect.cpp
   effect_builder.cpp
   effect_description.cpp
+  effect_rules.cpp
   emitter_effect.cpp
   fire_preset.cpp
   fireworks_preset.cpp
@@ -66,3 +68,11 @@ add_executable(plume
 target_link_libraries(plume PRIVATE plume::effects)
 target_compile_definitions(plume PRIVATE PLUME_VERSION="${PROJECT_VERSION}")
 set_target_properties(plume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The game loop that workload W5 measures, and the example program that prints its frame
+# times (effects/examples/).
+add_library(plume_game_loop_demo STATIC examples/game_loop_demo.cpp)
+target_link_libraries(plume_game_loop_demo PUBLIC plume::effects)
+add_executable(plume_game_loop examples/game_loop.cpp)
+target_link_libraries(plume_game_loop PRIVATE plume_game_loop_demo)
+set_target_properties(plume_game_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

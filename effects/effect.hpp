@@ -10,6 +10,10 @@
 //
 // A "particles", "cloth" or "jello" effect is a fixed set built with the scene and stepped
 // until the end.
+//
+// Each effect keeps its own clock, so an effect the World pauses (off-screen, by its cull
+// policy) resumes exactly where it stopped. An effect made reusable keeps its pools when it
+// finishes and can be restarted, as a triggered instance is, without allocating.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -45,8 +49,27 @@ class Effect {
   // `placement` put it: running from the start, never finishing.
   Effect(std::string name, std::string type, EffectPlacement placement, ParticleSystem system);
 
-  // Steps the effect over scene time [t, t + dt).
-  void step(Integrator method, double t, double dt);
+  // Steps the effect over its time [time(), time() + dt). New particles take at most
+  // `allowance` (the budget left); it is reduced by those spawned, and the shortfall is
+  // counted in budget_limited().
+  void step(Integrator method, double dt, std::uint64_t& allowance);
+  // Steps with no budget.
+  void step(Integrator method, double dt);
+
+  // Allocates every layer's pool now and keeps them from then on: finished, the effect
+  // waits (Stage::finished) to be restarted.
+  void make_reusable();
+  // Runs a reusable, finished effect again from time t at `placement`, with the random
+  // stream `seed` and the emitters' rates times `rate_scale`. Allocates nothing.
+  void restart(const EffectPlacement& placement, double t, std::uint64_t seed, float rate_scale);
+  // Stops emitting now; the particles alive live out their lifetimes. A fixed set
+  // ("particles", "cloth", "jello") finishes at once.
+  void stop();
+  // Puts the emitter at `position`, moving on at `velocity` from now on.
+  void move(Vec3f position, Vec3f velocity);
+  // Shrinks the layers' pools so that together they hold at most `most` particles (before
+  // they are allocated; a fixed set is left as built).
+  void cap_particles(std::size_t most);
   // Measure per-phase timings of every layer (from now on, and for pools allocated later).
   void measure_phases(bool on);
 
@@ -55,6 +78,10 @@ class Effect {
   [[nodiscard]] BlendMode blend() const noexcept { return blend_; }
   [[nodiscard]] const EffectPlacement& placement() const noexcept { return placement_; }
   [[nodiscard]] Stage stage() const noexcept { return stage_; }
+  [[nodiscard]] double time() const noexcept { return time_; }
+  [[nodiscard]] bool reusable() const noexcept { return reusable_; }
+  // Where the emitter is now.
+  [[nodiscard]] Vec3f emitter_position() const noexcept { return emitter_position_at(time_); }
   [[nodiscard]] std::span<const EffectLayer> layers() const noexcept { return layers_; }
   // Layer i's system, or null while it holds no pool.
   [[nodiscard]] const ParticleSystem* system(std::size_t layer = 0) const noexcept {
@@ -71,11 +98,15 @@ class Effect {
   [[nodiscard]] std::uint64_t particle_steps() const noexcept;  // particles stepped, all layers
   [[nodiscard]] StepTimings timings() const noexcept;            // the layers' phases, summed
   [[nodiscard]] double emit_seconds() const noexcept { return emit_seconds_; }
+  // Spawns left out because the World's particle budget was spent, over the whole run.
+  [[nodiscard]] std::uint64_t budget_limited() const noexcept { return budget_limited_; }
 
  private:
-  void allocate(double t);
-  void emit(double t, double dt);
+  void allocate();
+  void emit(double dt, std::uint64_t& allowance);
   void release();
+  [[nodiscard]] Vec3f emitter_position_at(double t) const noexcept;
+  [[nodiscard]] std::uint64_t take(std::uint64_t due, std::uint64_t& allowance) noexcept;
 
   std::string name_;
   std::string type_;
@@ -83,7 +114,13 @@ class Effect {
   EffectPlacement placement_;
   std::vector<EffectLayer> layers_;
   Stage stage_ = Stage::waiting;
+  double time_ = 0.0;
+  // The emitter moves from placement_.position at placement_.velocity from anchor_time_.
+  double anchor_time_ = 0.0;
+  bool fixed_set_ = false;  // "particles", "cloth", "jello": no emitters, never reused
+  bool reusable_ = false;
   bool measuring_ = false;
+  std::uint64_t budget_limited_ = 0;
   std::uint64_t spawned_ = 0;
   std::size_t peak_alive_ = 0;
   // What released pools had counted, so totals survive the release.

@@ -19,6 +19,11 @@ std::uint64_t name_key(std::string_view name) {
 
 }  // namespace
 
+// Streams 0 and 1 of a name key the effect as built; 2 + n its n-th trigger.
+std::uint64_t trigger_seed(std::uint64_t scene_seed, std::string_view name, std::uint64_t n) {
+  return random_bits(scene_seed, name_key(name), 2 + n);
+}
+
 Effect build_effect(const EffectDescription& d, const SceneContext& scene) {
   const std::uint64_t seed = random_bits(scene.seed, name_key(d.name), 0);
   const BlueprintContext context{scene.forces, scene.planes, scene.dt,

@@ -100,6 +100,12 @@ Scene parse_scene(std::string_view text, std::string_view source_name) {
   return scene;
 }
 
+EffectDescription describe_effect(std::string_view type, std::string_view name) {
+  nlohmann::json entry{{"type", type}};
+  if (!name.empty()) entry["name"] = name;
+  return parse_scene(nlohmann::json{{"effects", {entry}}}.dump(), "describe_effect").effects.front();
+}
+
 Scene load_scene(const std::filesystem::path& path) {
   return parse_scene(read_text_file(path, "scene"), path.string());
 }

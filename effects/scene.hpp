@@ -39,6 +39,13 @@ struct Scene {
 // Reads a scene from JSON text; `source_name` names it in error messages.
 Scene parse_scene(std::string_view text, std::string_view source_name);
 
+// An effect of `type` with every parameter at its default, for a scene made in code:
+//   Scene scene;  // every setting at its default too
+//   scene.effects.push_back(describe_effect("smoke", "chimney"));
+// An empty name gives "<type>0". Throws SceneError for an unknown type or a bad name, and
+// for "particles", which needs a source no default gives.
+EffectDescription describe_effect(std::string_view type, std::string_view name = {});
+
 // Reads a scene file. An unreadable file throws SceneError
 // `cannot read scene file "x.json": No such file or directory`.
 Scene load_scene(const std::filesystem::path& path);

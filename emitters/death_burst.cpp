@@ -33,12 +33,16 @@ Vec3f burst_colour(const DeathBurst& burst, float u) {
 }  // namespace
 
 std::size_t burst_deaths(const DeathBurst& burst, std::span<const ParticleDeath> deaths, ParticlePool& children,
-                         std::uint64_t seed) {
+                         std::uint64_t seed, std::uint64_t most) {
   const SpawnAttributes& a = burst.attributes;
   const float inverse_mass = 1.0f / a.mass;
   std::size_t spawned = 0;
   for (const ParticleDeath& parent : deaths) {
-    const SpawnRange range = children.spawn(burst.count);
+    const std::uint64_t asked = std::min<std::uint64_t>(burst.count, most - spawned);
+    if (asked == 0) break;
+    // A burst cut short by the budget still covers the whole sphere, more sparsely.
+    const auto shell = static_cast<std::uint32_t>(asked);
+    const SpawnRange range = children.spawn(asked);
     spawned += range.count;
     const auto parent_draw = [&](SpawnDraw d) { return random_unit(seed, parent.serial, key(d)); };
     const float turn = 2.0f * std::numbers::pi_v<float> * parent_draw(SpawnDraw::shell_turn);
@@ -49,7 +53,7 @@ std::size_t burst_deaths(const DeathBurst& burst, std::span<const ParticleDeath>
       const std::size_t i = range.first + j;
       const auto draw = [&](SpawnDraw d) { return random_unit(seed, serial[i], key(d)); };
       const Vec3f v = burst.speed.at(draw(SpawnDraw::speed)) *
-                          shell_direction(static_cast<std::uint32_t>(j), burst.count, turn) +
+                          shell_direction(static_cast<std::uint32_t>(j), shell, turn) +
                       inherited;
       children.column(Attribute::px)[i] = parent.x;
       children.column(Attribute::py)[i] = parent.y;

@@ -11,6 +11,7 @@
 // Deaths come in the parent's index order (ParticleSystem::deaths) and are burst in that
 // order, so children's serials, and so their random numbers, are the same for any threads.
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -31,8 +32,9 @@ struct DeathBurst {
 };
 
 // Bursts every death into `children`, up to its capacity (the rest counted as its
-// overflow); returns how many children were spawned.
+// overflow) and to `most` children in all (the rest not asked for: a budget's limit);
+// returns how many children were spawned.
 std::size_t burst_deaths(const DeathBurst& burst, std::span<const ParticleDeath> deaths, ParticlePool& children,
-                         std::uint64_t seed);
+                         std::uint64_t seed, std::uint64_t most = std::numeric_limits<std::uint64_t>::max());
 
 }  // namespace plume

@@ -42,7 +42,8 @@ std::size_t spawn_particles(const Emitter& emitter, ParticlePool& pool, std::uin
 // An emitter's clock: how many particles are due in each step of its life.
 class EmissionSchedule {
  public:
-  explicit EmissionSchedule(const Emitter& emitter) : rate_(emitter.rate) {}
+  // The emitter's rate times rate_scale (>= 0); bursts are not scaled.
+  explicit EmissionSchedule(const Emitter& emitter, double rate_scale = 1.0) : rate_(emitter.rate * rate_scale) {}
 
   // Particles due in [t, t + dt) of the emitter's own time (t = 0 at its start): the
   // rate's share, fractions carried over, plus the bursts timed in that interval.

@@ -89,6 +89,12 @@ ParticleSystem& ParticleSystem::operator=(ParticleSystem&&) noexcept = default;
 
 int ParticleSystem::last_solver_iterations() const noexcept { return implicit_ ? implicit_->last_iterations() : 0; }
 
+void ParticleSystem::restart(double t) noexcept {
+  pool_.clear();
+  deaths_.clear();
+  time_ = t;
+}
+
 void ParticleSystem::keep_deaths(bool keep) {
   keep_deaths_ = keep;
   deaths_.clear();

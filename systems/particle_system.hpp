@@ -58,6 +58,10 @@ class ParticleSystem {
   [[nodiscard]] const ParticleModel& model() const noexcept { return model_; }
   [[nodiscard]] double time() const noexcept { return time_; }
 
+  // Empties the pool and the death record and sets the clock to t, keeping every buffer:
+  // a reused system starts again without allocating.
+  void restart(double t) noexcept;
+
   // Advances the live particles by h seconds. Runs in the caller's task arena.
   void step(Integrator method, double h);
 

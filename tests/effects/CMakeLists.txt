@@ -9,6 +9,9 @@ plume_test_binary(plume_effects_tests
   presets_test.cpp
   effect_window_test.cpp
   world_advance_test.cpp
+  world_budget_test.cpp
+  world_culling_test.cpp
+  world_triggers_test.cpp
   preset_scene_test.cpp
   effects_cli_test.cpp
   step_allocation_test.cpp

@@ -1,0 +1,91 @@
+#include "effects/examples/game_loop_demo.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "effects/scene.hpp"
+
+namespace plume {
+namespace {
+
+// Snow: 8000 flakes a second living 14-16 s, ~120,000 alive; the campfire: 20,000 flames a
+// second living 0.4-0.9 s, ~13,000 alive.
+const char* const kScene = R"({"fps": 60, "substeps": 4, "integrator": "symplectic_euler", "seed": 5,
+  "effects": [
+    {"type": "snow", "name": "snowfall", "position": [0, 12, 0], "rate": 8000, "max_particles": 150000},
+    {"type": "fire", "name": "campfire", "rate": 20000, "max_particles": 25000}]})";
+
+constexpr float kOrbit = 8.0f;          // m: the smoking object's circle about the fire
+constexpr float kOrbitSpeed = 0.5f;     // rad/s
+constexpr std::size_t kShowEvery = 30;  // frames between fireworks launches
+
+// A plume of ~15,000 particles: 3000 a second living 4-6 s.
+EffectDescription smoke_plume() {
+  EffectDescription smoke = describe_effect("smoke", "plume");
+  auto& p = std::get<EmitterEffect>(smoke.kind).parameters;
+  p.rate = 3000.0;
+  p.max_particles = 20000;
+  return smoke;
+}
+
+// Each launch: 3 rockets in half a second, 2000 sparks each; ~7 shows overlap, ~40,000 sparks.
+EffectDescription fireworks_show() {
+  EffectDescription show = describe_effect("fireworks", "show");
+  auto& p = std::get<FireworksEffect>(show.kind).parameters;
+  p.rate = 6.0;
+  p.sparks = 2000;
+  p.max_particles = 20000;
+  return show;
+}
+
+WorldOptions demo_options(int threads, tbb::task_arena* arena) {
+  WorldOptions options;
+  options.threads = threads;
+  options.arena = arena;
+  options.particle_budget = 250000;
+  options.rules = {{.effect = "show", .cull = CullPolicy::never, .max_instances = 10}};
+  return options;
+}
+
+}  // namespace
+
+GameLoopDemo::GameLoopDemo(int threads, tbb::task_arena* arena)
+    : world_(parse_scene(kScene, "game_loop_demo"), demo_options(threads, arena)) {
+  world_.prepare(smoke_plume());
+  world_.prepare(fireworks_show());
+  smoke_ = world_.trigger("plume", Vec3f(kOrbit, 0.0f, 0.0f));
+}
+
+void GameLoopDemo::frame() {
+  const auto t = static_cast<float>(static_cast<double>(frames_) * kFrameSeconds);
+  Camera camera;
+  const float view = 0.1f * t;
+  camera.eye = Vec3f(30.0f * std::sin(view), 6.0f, 30.0f * std::cos(view));
+  camera.target = Vec3f(0.0f, 4.0f, 0.0f);
+  world_.set_view(camera, 16.0f / 9.0f);
+
+  const float a = kOrbitSpeed * t;
+  world_.move(smoke_, kOrbit * Vec3f(std::cos(a), 0.0f, std::sin(a)),
+              kOrbit * kOrbitSpeed * Vec3f(-std::sin(a), 0.0f, std::cos(a)));
+  if (frames_ % kShowEvery == 0) {
+    // Launch sites walk round a 20 m circle by the golden angle, never twice the same.
+    const float site = static_cast<float>(frames_ / kShowEvery) * 2.39996323f;
+    world_.trigger("show", Vec3f(20.0f * std::cos(site), 0.0f, 20.0f * std::sin(site)), {.duration = 0.5});
+  }
+  world_.advance(kFrameSeconds);
+  ++frames_;
+}
+
+void GameLoopDemo::warm_up() {
+  while (static_cast<double>(frames_) * kFrameSeconds < 16.0) frame();
+}
+
+double percentile(std::span<double> samples, double fraction) {
+  if (samples.empty()) return 0.0;
+  const auto rank = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(samples.size())));
+  const auto nth = samples.begin() + static_cast<std::ptrdiff_t>(std::clamp<std::size_t>(rank, 1, samples.size()) - 1);
+  std::nth_element(samples.begin(), nth, samples.end());
+  return *nth;
+}
+
+}  // namespace plume
