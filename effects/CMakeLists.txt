@@ -7,6 +7,7 @@ add_library(plume_effects
   effect_description.cpp
   effect_rules.cpp
   emitter_effect.cpp
+  fault_policy.cpp
   fire_preset.cpp
   fireworks_preset.cpp
   jello_effect.cpp
@@ -62,6 +63,7 @@ add_executable(plume
   cli/render_command.cpp
   cli/render_progress.cpp
   cli/simulate_command.cpp
+  cli/simulation_fault.cpp
   cli/stability_report.cpp
   cli/usage.cpp
   cli/work_precision_plot.cpp)

@@ -89,6 +89,14 @@ void Effect::stop() {
   if (stage_ == Stage::waiting || fixed_set_ || alive() == 0) release();
 }
 
+void Effect::halt() {
+  if (stage_ == Stage::finished) return;
+  for (EffectLayer& layer : layers_) {
+    if (layer.system) layer.system->pool().clear();
+  }
+  release();
+}
+
 void Effect::move(Vec3f position, Vec3f velocity) {
   placement_.position = position;
   placement_.velocity = velocity;

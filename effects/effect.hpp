@@ -65,6 +65,8 @@ class Effect {
   // Stops emitting now; the particles alive live out their lifetimes. A fixed set
   // ("particles", "cloth", "jello") finishes at once.
   void stop();
+  // Ends the effect at once: every particle goes, the effect finishes.
+  void halt();
   // Puts the emitter at `position`, moving on at `velocity` from now on.
   void move(Vec3f position, Vec3f velocity);
   // Shrinks the layers' pools so that together they hold at most `most` particles (before
@@ -85,6 +87,9 @@ class Effect {
   [[nodiscard]] std::span<const EffectLayer> layers() const noexcept { return layers_; }
   // Layer i's system, or null while it holds no pool.
   [[nodiscard]] const ParticleSystem* system(std::size_t layer = 0) const noexcept {
+    return layers_[layer].system ? &*layers_[layer].system : nullptr;
+  }
+  [[nodiscard]] ParticleSystem* system(std::size_t layer = 0) noexcept {
     return layers_[layer].system ? &*layers_[layer].system : nullptr;
   }
 

@@ -1,6 +1,7 @@
 #include "effects/scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -9,6 +10,7 @@
 
 #include "effects/json_document.hpp"
 #include "effects/json_reader.hpp"
+#include "effects/named_choice.hpp"
 #include "effects/physics_parsers.hpp"
 #include "effects/scene_error.hpp"
 #include "effects/text_file.hpp"
@@ -54,6 +56,20 @@ Camera parse_camera(const JsonNode& node) {
   return c;
 }
 
+constexpr std::array<NamedChoice<FaultAction>, 2> kFaultActions = {{{"stop", FaultAction::stop},
+                                                                     {"remove", FaultAction::remove}}};
+
+float guard_limit(const JsonNode& node) { return static_cast<float>(node.positive_number()); }
+
+FaultPolicy parse_guard(const JsonNode& node) {
+  const JsonObject o = node.object({"on_fault", "max_position", "max_speed"});
+  FaultPolicy guard;
+  if (const auto action = o.find("on_fault")) guard.on_fault = choose(*action, "fault action", kFaultActions);
+  guard.limits.max_position = o.get("max_position", guard.limits.max_position, guard_limit);
+  guard.limits.max_speed = o.get("max_speed", guard.limits.max_speed, guard_limit);
+  return guard;
+}
+
 std::vector<EffectDescription> parse_effects(const JsonNode& array) {
   std::vector<EffectDescription> effects;
   std::map<std::string, std::string, std::less<>> pointer_of_name;
@@ -73,7 +89,7 @@ Scene parse_scene(std::string_view text, std::string_view source_name) {
   const nlohmann::json document = parse_json_document(text, source);
   const JsonObject o = JsonNode(document, "", source).object({"dt", "substeps", "fps", "steps", "duration",
                                                               "integrator", "seed", "threads", "camera", "forces",
-                                                              "planes", "effects"});
+                                                              "planes", "guard", "effects"});
   Scene scene;
   scene.fps = o.get("fps", scene.fps, &JsonNode::positive_number);
   scene.dt = o.get("dt", scene.dt, &JsonNode::positive_number);
@@ -96,6 +112,7 @@ Scene parse_scene(std::string_view text, std::string_view source_name) {
   if (const auto camera = o.find("camera")) scene.camera = parse_camera(*camera);
   if (const auto forces = o.find("forces")) scene.forces = parse_forces(*forces);
   if (const auto planes = o.find("planes")) scene.planes = parse_planes(*planes);
+  if (const auto guard = o.find("guard")) scene.guard = parse_guard(*guard);
   if (const auto effects = o.find("effects")) scene.effects = parse_effects(*effects);
   return scene;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // A scene: the effects to build and the settings to step them with, read from JSON.
 //   {"fps": 60, "substeps": 4, "duration": 10, "integrator": "symplectic_euler", "seed": 1,
-//    "threads": 0, "camera": {...}, "forces": [...], "planes": [...], "effects": [...]}
+//    "threads": 0, "camera": {...}, "forces": [...], "planes": [...],
+//    "guard": {"on_fault": "stop", "max_position": 1e6, "max_speed": 1e5}, "effects": [...]}
 // Every key is optional (the defaults are the member initialisers below); unknown keys
 // are rejected at every level, and comments are allowed. The step is "dt" seconds, or
 // 1 / (fps x substeps); the length is "steps", or "duration" seconds. Forces and planes
@@ -18,6 +19,7 @@
 #include "core/plane_collider.hpp"
 #include "effects/camera.hpp"
 #include "effects/effect_description.hpp"
+#include "effects/fault_policy.hpp"
 
 namespace plume {
 
@@ -33,6 +35,7 @@ struct Scene {
   Camera camera;              // kept for the renderer
   std::vector<ForceField> forces;
   std::vector<Plane> planes;
+  FaultPolicy guard;  // what the numerical guard does with a particle gone bad
   std::vector<EffectDescription> effects;  // names unique
 };
 

@@ -9,6 +9,7 @@
 #include "effects/camera_view.hpp"
 #include "effects/effect_builder.hpp"
 #include "effects/scene_error.hpp"
+#include "systems/numerical_guard.hpp"
 
 namespace plume {
 namespace {
@@ -89,7 +90,7 @@ constexpr double kStepTolerance = 1e-9;
 World::World(Scene scene, WorldOptions options)
     : dt_(checked_dt(scene.dt)), fps_(scene.fps), integrator_(scene.integrator), camera_(scene.camera),
       seed_(scene.seed), forces_(std::move(scene.forces)), planes_(std::move(scene.planes)),
-      scene_effects_(std::move(scene.effects)), options_(checked(std::move(options))) {
+      scene_effects_(std::move(scene.effects)), options_(checked(std::move(options))), guard_(scene.guard) {
   if (options_.arena != nullptr) {
     arena_ = options_.arena;
   } else {
@@ -312,6 +313,7 @@ void World::step_effect(std::size_t s, std::uint64_t& allowance) {
   const std::uint64_t overflowed = effect.overflowed();
   const std::uint64_t limited = effect.budget_limited();
   effect.step(integrator_, h, allowance);
+  guard_effect(s, h);
   const EffectHandle handle(static_cast<std::uint32_t>(s), slot.generation);
   const double now = time_ + dt_;
   for (const EffectLayer& layer : effect.layers()) {
@@ -329,6 +331,29 @@ void World::step_effect(std::size_t s, std::uint64_t& allowance) {
   if (effect.stage() == Effect::Stage::finished) {
     slot.in_use = false;
     record({WorldEvent::Kind::effect_finished, handle, now, 0, effect.emitter_position()});
+  }
+}
+
+void World::guard_effect(std::size_t s, double h) {
+  Effect& effect = effects_[s];
+  for (std::size_t layer = 0; layer < effect.layers().size(); ++layer) {
+    ParticleSystem* system = effect.system(layer);
+    if (system == nullptr) continue;
+    const std::optional<ParticleFault> bad = first_fault(system->pool(), guard_.limits);
+    if (!bad) continue;
+    // A fault is rare: describing it may allocate.
+    NumericalFault fault{EffectHandle(static_cast<std::uint32_t>(s), slots_[s].generation), effect.name(),
+                         effect.type(), effect.layers()[layer].blueprint.name, steps_taken_ + 1, time_ + dt_, *bad, 0,
+                         guard_.on_fault, fault_cause(system->model(), system->pool(), integrator_, h)};
+    if (guard_.on_fault == FaultAction::remove) {
+      fault.removed = remove_faults(system->pool(), guard_.limits);
+    } else {
+      fault.removed = effect.alive();
+      effect.halt();
+    }
+    record({WorldEvent::Kind::numerical_fault, fault.effect, fault.time, fault.removed, bad->position});
+    faults_.push_back(std::move(fault));
+    if (effect.stage() == Effect::Stage::finished) return;
   }
 }
 

@@ -24,6 +24,10 @@
 // warm-up triggering, stepping, bursting and dying allocate nothing. A handle names a slot
 // and its generation; handles to finished effects are rejected.
 //
+// After each effect's step a numerical guard scans its particles for a state that is not
+// finite or has run away; the scene's FaultPolicy stops the effect or removes them, and the
+// fault is kept in faults() with its likely cause.
+//
 // Only effects that matter are simulated: with a view set, an effect whose sphere (its
 // rules' radius about the emitter) is off-screen or too far is paused or stepped at a lower
 // rate, as its CullPolicy says; a particle budget caps what all effects spawn together.
@@ -44,6 +48,7 @@
 #include "effects/effect.hpp"
 #include "effects/effect_handle.hpp"
 #include "effects/effect_rules.hpp"
+#include "effects/fault_policy.hpp"
 #include "effects/particle_view.hpp"
 #include "effects/scene.hpp"
 #include "effects/trigger_overrides.hpp"
@@ -105,6 +110,9 @@ class World {
   // calls made before it.
   [[nodiscard]] std::span<const WorldEvent> events() const noexcept { return events_; }
   [[nodiscard]] std::uint64_t events_dropped() const noexcept { return events_dropped_; }
+  // Every fault the numerical guard found, oldest first (the scene's "guard" says whether
+  // the effect was stopped or the bad particles removed).
+  [[nodiscard]] std::span<const NumericalFault> faults() const noexcept { return faults_; }
   // Every layer with live particles, after the last step; valid until the next step,
   // advance, trigger, prepare or stop.
   [[nodiscard]] std::span<const ParticleView> particles() const noexcept { return views_; }
@@ -152,6 +160,7 @@ class World {
 
   void step_once();
   void step_effect(std::size_t slot, std::uint64_t& allowance);
+  void guard_effect(std::size_t slot, double h);
   void record(const WorldEvent& event) noexcept;
   void update_culling() noexcept;
   void update_views();
@@ -176,6 +185,8 @@ class World {
   std::vector<Effect> effects_;
   std::vector<Slot> slots_;
   std::vector<Template> templates_;
+  FaultPolicy guard_;
+  std::vector<NumericalFault> faults_;
   std::vector<WorldEvent> events_;
   std::size_t events_seen_ = 0;  // events_[0, events_seen_) were handed out by the last step
   std::uint64_t events_dropped_ = 0;

@@ -17,6 +17,7 @@ struct WorldEvent {
     pool_overflowed,   // count particles found its pools full and were not spawned
     budget_limited,    // count particles were not spawned because the World's budget was spent
     trigger_refused,   // every instance of the effect was busy; the trigger returned a null handle
+    numerical_fault,   // the guard found count particles gone bad at `position`; World::faults() says more
   };
   Kind kind = Kind::effect_finished;
   EffectHandle effect;  // null for trigger_refused

@@ -4,6 +4,7 @@ add_library(plume_systems
   cloth.cpp
   jello.cpp
   mechanical_energy.cpp
+  numerical_guard.cpp
   particle_system.cpp
   spring_implicit_euler.cpp
   spring_mesh.cpp

@@ -1,6 +1,6 @@
 // The plume program: parses the command line, runs the command, and turns every failure
 // into one line on stderr and an exit status (0 success, 1 runtime failure, 2 bad usage
-// or bad input).
+// or bad input, 3 a simulation the numerical guard stopped).
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -16,6 +16,7 @@
 #include "effects/cli/effects_command.hpp"
 #include "effects/cli/render_command.hpp"
 #include "effects/cli/simulate_command.hpp"
+#include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/usage.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/scene_error.hpp"
@@ -25,6 +26,7 @@ namespace {
 constexpr int kSuccess = 0;
 constexpr int kRuntimeFailure = 1;
 constexpr int kBadInput = 2;
+constexpr int kSimulationFault = 3;
 
 // "plume: <message>" on one line: control characters from file or option text are
 // shown escaped rather than breaking the line.
@@ -86,6 +88,8 @@ int main(int argc, char** argv) {
     return report(e.what(), kBadInput);
   } catch (const plume::SceneError& e) {
     return report(e.what(), kBadInput);
+  } catch (const plume::cli::SimulationFault& e) {
+    return report(e.what(), kSimulationFault);
   } catch (const plume::cli::OutputError& e) {
     return report(e.what(), kRuntimeFailure);
   } catch (const std::bad_alloc&) {

@@ -17,6 +17,7 @@
 
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/render_progress.hpp"
+#include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/render/contact_sheet.hpp"
 #include "effects/render/png_file.hpp"
@@ -156,9 +157,11 @@ void render(const RenderOptions& options, std::FILE* out) {
   std::vector<Plane> grounds;
   Totals totals;
   const auto start = Clock::now();
+  std::size_t faults_seen = 0;
   for (std::uint64_t i = 0; i < frames; ++i) {
     auto t = Clock::now();
     world.advance(frame_dt);
+    stop_on_fault(world, faults_seen);
     totals.simulate += seconds_since(t);
     totals.last_particles = live_particles(world);
     totals.peak_particles = std::max(totals.peak_particles, totals.last_particles);

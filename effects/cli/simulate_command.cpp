@@ -12,6 +12,7 @@
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/csv_dump.hpp"
 #include "effects/cli/report_format.hpp"
+#include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/stability_report.hpp"
 #include "effects/scene.hpp"
 #include "effects/world.hpp"
@@ -42,6 +43,12 @@ void print_summary(std::FILE* out, const SimulateOptions& options, const World& 
   std::fprintf(out, "wall       %.3f s on %d threads", wall_seconds, world.arena().max_concurrency());
   if (wall_seconds > 0.0) std::fprintf(out, ", %.0f steps/s", static_cast<double>(world.steps_taken()) / wall_seconds);
   std::fprintf(out, "\n");
+  if (!world.faults().empty()) {
+    std::size_t removed = 0;
+    for (const NumericalFault& fault : world.faults()) removed += fault.removed;
+    std::fprintf(out, "guard      removed %zu particles in %zu steps; the first: %s\n", removed, world.faults().size(),
+                 describe(world.faults().front()).c_str());
+  }
   if (world.effects().empty()) return;
 
   const std::size_t steps = world.steps_taken();
@@ -93,8 +100,10 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
   }
 
   const auto start = std::chrono::steady_clock::now();
+  std::size_t faults_seen = 0;
   for (std::uint64_t i = 0; i < steps; ++i) {
     world.step();
+    stop_on_fault(world, faults_seen);
     if (dump && every != 0 && world.steps_taken() % every == 0) dump->write_state(world);
     if (report && world.steps_taken() % *options.report_every == 0) report->write(world);
   }

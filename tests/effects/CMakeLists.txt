@@ -11,6 +11,7 @@ plume_test_binary(plume_effects_tests
   world_advance_test.cpp
   world_budget_test.cpp
   world_culling_test.cpp
+  world_guard_test.cpp
   world_triggers_test.cpp
   preset_scene_test.cpp
   effects_cli_test.cpp

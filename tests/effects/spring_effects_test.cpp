@@ -158,13 +158,16 @@ TEST_F(SpringEffectsCli, CheckSaysWhereTheClothIsAndWhatItEndsUpWith) {
   EXPECT_NE(run.out.find("  bend                   {\"ks\":50,\"kd\":0.1}"), std::string::npos) << run.out;
 }
 
-TEST_F(SpringEffectsCli, SimulateSaysWhenExplicitEulerBlowsUpTheCloth) {
+TEST_F(SpringEffectsCli, SimulateStopsWhenExplicitEulerBlowsUpTheCloth) {
   const ProgramRun run = plume("simulate '" + testing_support::scene_path("cloth.json") +
                                "' --integrator euler --steps 30 --report-every 10 --hash");
-  ASSERT_EQ(run.status, 0) << run.err;
-  // Explicit Euler multiplies the stiffest spring mode by |1 + i h omega| ~ h omega ~ 24 a
-  // step (omega = sqrt(k / m) ~ 1400 rad/s): within ten steps a spring is far past 10x.
-  EXPECT_NE(run.out.find("blew up    banner: a spring at "), std::string::npos) << run.out;
+  // Explicit Euler multiplies the stiffest spring mode by |1 + i h omega| ~ h omega ~ 33 a
+  // step (omega = sqrt(k (1/m_a + 1/m_b)) = 2000 rad/s): within ten steps the cloth is
+  // kilometres away and the guard stops the run.
+  EXPECT_EQ(run.status, 3) << run.err;
+  EXPECT_NE(run.err.find("effect \"banner\" (cloth) blew up at step"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("explicit Euler adds energy to an oscillation"), std::string::npos) << run.err;
+  EXPECT_EQ(run.out.find("state-hash"), std::string::npos) << run.out;
 }
 
 }  // namespace

@@ -1,0 +1,124 @@
+#include "systems/numerical_guard.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <variant>
+
+#include "core/parallel.hpp"
+
+namespace plume {
+namespace {
+
+// 1 where particle i is bad. Written so that NaN fails the comparisons: !(|a| <= limit).
+bool bad(const ParticlePool& pool, const GuardLimits& limits, std::size_t i) {
+  const auto within = [&](Attribute a, float limit) { return std::fabs(pool.column(a)[i]) <= limit; };
+  return !(within(Attribute::px, limits.max_position) && within(Attribute::py, limits.max_position) &&
+           within(Attribute::pz, limits.max_position) && within(Attribute::vx, limits.max_speed) &&
+           within(Attribute::vy, limits.max_speed) && within(Attribute::vz, limits.max_speed));
+}
+
+// Any bad particle in [begin, end): a branch-free pass the compiler vectorises.
+bool any_bad(const ParticlePool& pool, const GuardLimits& limits, std::size_t begin, std::size_t end) {
+  const float* x[3] = {pool.column(Attribute::px), pool.column(Attribute::py), pool.column(Attribute::pz)};
+  const float* v[3] = {pool.column(Attribute::vx), pool.column(Attribute::vy), pool.column(Attribute::vz)};
+  int bad_count = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const bool ok = std::fabs(x[0][i]) <= limits.max_position && std::fabs(x[1][i]) <= limits.max_position &&
+                    std::fabs(x[2][i]) <= limits.max_position && std::fabs(v[0][i]) <= limits.max_speed &&
+                    std::fabs(v[1][i]) <= limits.max_speed && std::fabs(v[2][i]) <= limits.max_speed;
+    bad_count += ok ? 0 : 1;
+  }
+  return bad_count != 0;
+}
+
+std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
+  char text[256];
+  std::snprintf(text, sizeof text, pattern, a, b, c);
+  return text;
+}
+
+struct Rate {
+  double lambda = 0.0;  // 1/s
+  std::string what;
+};
+
+}  // namespace
+
+std::optional<ParticleFault> first_fault(const ParticlePool& pool, const GuardLimits& limits) {
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  std::atomic<std::size_t> first{kNone};
+  parallel_blocks(pool.alive(), kStreamGrain, [&](std::size_t begin, std::size_t end) {
+    if (!any_bad(pool, limits, begin, end)) return;
+    std::size_t i = begin;
+    while (!bad(pool, limits, i)) ++i;
+    // The minimum over blocks, whatever order they finish in.
+    std::size_t seen = first.load(std::memory_order_relaxed);
+    while (i < seen && !first.compare_exchange_weak(seen, i, std::memory_order_relaxed)) {
+    }
+  });
+  const std::size_t i = first.load();
+  if (i == kNone) return std::nullopt;
+  const auto at = [&](Attribute a) { return pool.column(a)[i]; };
+  return ParticleFault{i, pool.serial()[i], Vec3f(at(Attribute::px), at(Attribute::py), at(Attribute::pz)),
+                       Vec3f(at(Attribute::vx), at(Attribute::vy), at(Attribute::vz))};
+}
+
+std::size_t remove_faults(ParticlePool& pool, const GuardLimits& limits) {
+  for (std::size_t i = 0; i < pool.alive(); ++i) {
+    if (bad(pool, limits, i)) pool.kill(i);
+  }
+  return pool.compact();
+}
+
+std::string fault_cause(const ParticleModel& model, const ParticlePool& pool, Integrator method, double h) {
+  const float* inverse_mass = pool.column(Attribute::inverse_mass);
+  float most_inverse_mass = 0.0f;
+  for (std::size_t i = 0; i < pool.alive(); ++i) most_inverse_mass = std::max(most_inverse_mass, inverse_mass[i]);
+  Rate fastest;
+  for (const ForceField& field : model.forces) {
+    if (const auto* drag = std::get_if<Drag>(&field)) {
+      const double lambda = static_cast<double>(drag->k) * most_inverse_mass;
+      if (lambda > fastest.lambda) fastest = {lambda, format("drag (k = %g N s/m, k/m = %g 1/s)", drag->k, lambda)};
+    }
+  }
+  const auto springs = model.springs.springs();
+  const std::size_t live = pool.alive();
+  for (std::size_t s = 0; s < springs.size(); ++s) {
+    const DampedSpring& spring = springs[s];
+    if (spring.a >= live || spring.b >= live) continue;
+    const double inverse_sum = static_cast<double>(inverse_mass[spring.a]) + inverse_mass[spring.b];
+    const double omega = std::sqrt(static_cast<double>(spring.stiffness) * inverse_sum);
+    const double damping = static_cast<double>(spring.damping) * inverse_sum;
+    if (omega > fastest.lambda) {
+      fastest = {omega, "spring " + std::to_string(s) + format(" (k = %g N/m, w = sqrt(k (1/m_a + 1/m_b)) = %g 1/s)", spring.stiffness, omega)};
+    }
+    if (damping > fastest.lambda) {
+      fastest = {damping, "spring " + std::to_string(s) + format(" (damping c = %g N s/m, c (1/m_a + 1/m_b) = %g 1/s)", spring.damping, damping)};
+    }
+  }
+  if (fastest.lambda == 0.0) {
+    return "no spring or drag limits the step: look for a force field without bound, or a start out of range";
+  }
+  const double limit = 2.0 / fastest.lambda;
+  const bool oscillating = fastest.what.find("w = sqrt") != std::string::npos;
+  if (method == Integrator::euler && oscillating) {
+    // Explicit Euler on x'' = -w^2 x multiplies the amplitude by sqrt(1 + h^2 w^2) each step.
+    return "explicit Euler adds energy to an oscillation at every step, by sqrt(1 + h^2 w^2) = " +
+           format("%.6g", std::sqrt(1.0 + h * h * fastest.lambda * fastest.lambda)) + " for " + fastest.what +
+           ": use \"integrator\": \"implicit_euler\" or \"symplectic_euler\"";
+  }
+  if (h < limit) {
+    return format("the step %g s is within the explicit limit h < 2/lambda = %.3g s", h, limit) + " of the stiffest term, " +
+           fastest.what + ": look for a force field without bound, or a start out of range";
+  }
+  const std::string advice = method == Integrator::implicit_euler
+                                 ? "a smaller step"
+                                 : "\"integrator\": \"implicit_euler\", or a step below " + format("%.3g s (more substeps)", limit);
+  return format("the step %g s is beyond the explicit limit h < 2/lambda = %.3g s", h, limit) + " of " + fastest.what +
+         ": use " + advice;
+}
+
+}  // namespace plume
