@@ -70,6 +70,13 @@ class ParticleOde {
   }
 
   void derivative(State& out) {
+    accumulate_forces();
+    gather(out);
+  }
+
+  // Phases 1 and 2 of derivative(): afterwards force(c) holds f at the current state and
+  // time. For solvers that fuse the gather into their update (particle_euler.hpp).
+  void accumulate_forces() {
     const std::size_t n = current_.n;
     float* const* f = scratch_.f;
     // Phase 1: clear the accumulators.
@@ -97,8 +104,12 @@ class ParticleOde {
     if (scratch_.force_seconds) {
       *scratch_.force_seconds += std::chrono::duration<double>(Clock::now() - started).count();
     }
-    // Phase 3: gather dx/dt = v and dv/dt = f/m (a pinned particle has 1/m = 0).
-    Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+  }
+
+  // Phase 3 of derivative(): gather dx/dt = v and dv/dt = f/m (a pinned particle has 1/m = 0).
+  void gather(State& out) const {
+    float* const* f = scratch_.f;
+    Executor::blocks(current_.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
       for (std::size_t c = 0; c < 3; ++c) {
         const float* v = current_.column(3 + c);
         std::copy(v + b, v + e, out.column(c) + b);
@@ -108,6 +119,11 @@ class ParticleOde {
       }
     });
   }
+
+  [[nodiscard]] const ParticleSpan& particles() const noexcept { return current_; }
+  [[nodiscard]] const float* inverse_mass() const noexcept { return inverse_mass_; }
+  // The accumulators x, y, z that accumulate_forces() fills.
+  [[nodiscard]] const float* force(std::size_t c) const noexcept { return scratch_.f[c]; }
 
  private:
   const ParticleModel& model_;

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "core/parallel.hpp"
+#include "core/prefetch.hpp"
+#include "systems/particle_euler.hpp"
 #include "systems/particle_implicit_euler.hpp"
 #include "systems/particle_ode.hpp"
 #include "systems/spring_implicit_euler.hpp"
@@ -18,6 +20,10 @@ namespace plume {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// A chunk is stepped a tile at a time, so that what one pass of the step leaves for the next
+// (state, inverse mass, mass, contacts, forces: 13 KiB for Euler) stays in L1 between passes.
+constexpr std::size_t kTile = 256;
 
 double seconds_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -137,7 +143,9 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
                                          ages ? pool_.column(Attribute::age) + begin : nullptr,
                                          timed ? &s.timings.forces : nullptr},
                             time_);
-  if (method != Integrator::implicit_euler) {
+  if (method == Integrator::euler || method == Integrator::symplectic_euler) {
+    fused_particle_euler_step(ode, method == Integrator::symplectic_euler, h);
+  } else if (method != Integrator::implicit_euler) {
     plume::step(method, ode, h, s.workspace);
   } else if (model_.springs.empty()) {
     particle_implicit_euler_step<Executor>(ode, inverse_mass, velocity_damping(model_.forces), h, s.workspace);
@@ -178,6 +186,15 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
   }
 }
 
+// The columns every step reads of particles [begin, end): position and velocity, updated
+// in place, and inverse mass.
+void ParticleSystem::prefetch_chunk(std::size_t begin, std::size_t end) const noexcept {
+  for (Attribute a : {Attribute::px, Attribute::py, Attribute::pz, Attribute::vx, Attribute::vy, Attribute::vz}) {
+    prefetch_run<true>(pool_.column(a) + begin, end - begin);
+  }
+  prefetch_run<false>(pool_.column(Attribute::inverse_mass) + begin, end - begin);
+}
+
 // Serial, in index order: deaths are recorded and survivors packed the same way whatever
 // the threads did.
 void ParticleSystem::remove_dead() {
@@ -210,7 +227,11 @@ void ParticleSystem::step(Integrator method, double h) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
       Scratch& scratch = chunk_scratch_->per_thread.local();
       for (std::size_t c = r.begin(); c != r.end(); ++c) {
-        advance_range<SerialExecutor>(method, h, c * kChunk, std::min(n, (c + 1) * kChunk), scratch);
+        if (c + 1 != r.end()) prefetch_chunk((c + 1) * kChunk, std::min(n, (c + 2) * kChunk));
+        const std::size_t end = std::min(n, (c + 1) * kChunk);
+        for (std::size_t tile = c * kChunk; tile < end; tile += kTile) {
+          advance_range<SerialExecutor>(method, h, tile, std::min(end, tile + kTile), scratch);
+        }
       }
     });
   } else {

@@ -81,6 +81,8 @@ class ParticleSystem {
 
   template <class Executor>
   void advance_range(Integrator method, double h, std::size_t begin, std::size_t end, Scratch& scratch);
+  // Asks for the next chunk's state while this one computes (core/prefetch.hpp).
+  void prefetch_chunk(std::size_t begin, std::size_t end) const noexcept;
   void remove_dead();
 
   ParticlePool pool_;
