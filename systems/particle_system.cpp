@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "core/parallel.hpp"
-#include "core/prefetch.hpp"
 #include "systems/particle_euler.hpp"
 #include "systems/particle_implicit_euler.hpp"
 #include "systems/particle_ode.hpp"
@@ -186,15 +185,6 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
   }
 }
 
-// The columns every step reads of particles [begin, end): position and velocity, updated
-// in place, and inverse mass.
-void ParticleSystem::prefetch_chunk(std::size_t begin, std::size_t end) const noexcept {
-  for (Attribute a : {Attribute::px, Attribute::py, Attribute::pz, Attribute::vx, Attribute::vy, Attribute::vz}) {
-    prefetch_run<true>(pool_.column(a) + begin, end - begin);
-  }
-  prefetch_run<false>(pool_.column(Attribute::inverse_mass) + begin, end - begin);
-}
-
 // Serial, in index order: deaths are recorded and survivors packed the same way whatever
 // the threads did.
 void ParticleSystem::remove_dead() {
@@ -227,7 +217,6 @@ void ParticleSystem::step(Integrator method, double h) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
       Scratch& scratch = chunk_scratch_->per_thread.local();
       for (std::size_t c = r.begin(); c != r.end(); ++c) {
-        if (c + 1 != r.end()) prefetch_chunk((c + 1) * kChunk, std::min(n, (c + 2) * kChunk));
         const std::size_t end = std::min(n, (c + 1) * kChunk);
         for (std::size_t tile = c * kChunk; tile < end; tile += kTile) {
           advance_range<SerialExecutor>(method, h, tile, std::min(end, tile + kTile), scratch);

@@ -4,9 +4,10 @@
 // step() advances every live particle by h with a chosen integrator and then projects them
 // out of the planes. Two paths, one solver code:
 //   - Without springs every particle's motion is its own small ODE, so the pool is cut into
-//     fixed chunks of kChunk particles and each task runs the whole step on one chunk in
-//     cache: load, integrate (all stages, all three derivative phases), collide, age and
-//     look, store. The pool streams through memory once per step.
+//     fixed chunks of kChunk particles, one task's work, and each chunk is stepped a tile of
+//     256 particles at a time: the whole step runs on one tile in L1 (integrate, with all
+//     stages and all three derivative phases, then collide, age and look). The pool streams
+//     through memory once per step.
 //   - With springs the particles are coupled, so the step runs over the whole pool, each
 //     derivative phase a parallel loop with a barrier after it.
 // Integrator::implicit_euler is Baraff and Witkin's linearised backward Euler: with springs
@@ -36,8 +37,8 @@
 
 namespace plume {
 
-// 1024 particles: a 24 KiB state, and RK4's five work states and the force scratch put a
-// chunk's working set near 170 KiB, inside a typical L2.
+// 1024 particles: microseconds of work a task (tens for RK4), enough to hide its overhead; the
+// chunk's tiles (particle_system.cpp) are what is sized to the cache.
 inline constexpr std::size_t kChunk = 1024;
 
 class SpringImplicitEuler;
@@ -81,8 +82,6 @@ class ParticleSystem {
 
   template <class Executor>
   void advance_range(Integrator method, double h, std::size_t begin, std::size_t end, Scratch& scratch);
-  // Asks for the next chunk's state while this one computes (core/prefetch.hpp).
-  void prefetch_chunk(std::size_t begin, std::size_t end) const noexcept;
   void remove_dead();
 
   ParticlePool pool_;

@@ -10,6 +10,7 @@ plume_test_binary(plume_systems_tests
   block_conjugate_gradient_test.cpp
   stability_search_test.cpp
   particle_implicit_euler_test.cpp
+  particle_euler_test.cpp
   reference_problems_test.cpp
   accuracy_study_test.cpp)
 target_link_libraries(plume_systems_tests PRIVATE plume::systems plume::emitters)
