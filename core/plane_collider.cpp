@@ -41,28 +41,32 @@ unsigned collide_kernel(const Plane& plane, std::size_t n, const std::uint32_t* 
   [[maybe_unused]] const float mu = plane.friction;
   const auto distance = [&](std::size_t i) { return (x[i] - px) * nx + (y[i] - py) * ny + (z[i] - pz) * nz; };
   unsigned touched = 0;
-  for (std::size_t group = 0; group < n; group += kGroup) {
-    const std::size_t group_end = std::min(n, group + kGroup);
+  // The particles [group, group + count), count <= kGroup. The response's results go to a
+  // buffer first: stored straight back, x[i] = behind ? on_x : xi rewrites x[i]'s own value
+  // on one side, the compiler makes that a conditional store, and a loop with one does not
+  // vectorise.
+  const auto collide_group = [&](std::size_t group, std::size_t count) __attribute__((always_inline)) {
     // Most groups have no particle near the plane: a vectorised test of the whole group
     // skips them, and their stores, at the cost of computing d twice where one is near.
     std::uint32_t any_near = 0;
-    for (std::size_t i = group; i < group_end; ++i) {
+    for (std::size_t i = group; i < group + count; ++i) {
       any_near |= (contact[i] & kInFront) & (distance(i) < eps ? 1u : 0u);
     }
-    if (any_near == 0) continue;
-    for (std::size_t i = group; i < group_end; ++i) {
+    if (any_near == 0) return;
+    float out[6][kGroup];
+    for (std::size_t g = 0; g < count; ++g) {
+      const std::size_t i = group + g;
       const float xi = x[i], yi = y[i], zi = z[i];
       const float d = distance(i);
       const std::uint32_t c = contact[i];
       const std::uint32_t near = (c & kInFront) & (d < eps ? 1u : 0u);
       touched += near;
-      // Behind the plane: project back onto it (stores stay unconditional, or the loop would
-      // need masked stores).
+      // Behind the plane: project back onto it.
       const std::uint32_t behind = near & (d < 0.0f ? 1u : 0u);
       const float on_x = xi - d * nx, on_y = yi - d * ny, on_z = zi - d * nz;
-      x[i] = behind ? on_x : xi;
-      y[i] = behind ? on_y : yi;
-      z[i] = behind ? on_z : zi;
+      out[0][g] = behind ? on_x : xi;
+      out[1][g] = behind ? on_y : yi;
+      out[2][g] = behind ? on_z : zi;
 
       const float vx = vxs[i], vy = vys[i], vz = vzs[i];
       const float vn = vx * nx + vy * ny + vz * nz;
@@ -81,11 +85,18 @@ unsigned collide_kernel(const Plane& plane, std::size_t n, const std::uint32_t* 
       // V' = V_T - k_r V_N
       const float rx = tx - bounce * vn * nx, ry = ty - bounce * vn * ny, rz = tz - bounce * vn * nz;
       const std::uint32_t respond = near & (vn < 0.0f ? 1u : 0u);
-      vxs[i] = respond ? rx : vx;
-      vys[i] = respond ? ry : vy;
-      vzs[i] = respond ? rz : vz;
+      out[3][g] = respond ? rx : vx;
+      out[4][g] = respond ? ry : vy;
+      out[5][g] = respond ? rz : vz;
     }
-  }
+    float* const columns[6] = {x, y, z, vxs, vys, vzs};
+    for (std::size_t c = 0; c < 6; ++c) std::copy(out[c], out[c] + count, columns[c] + group);
+  };
+  // Full groups, all but a pool's last, run with their count known: their loops unroll and
+  // the copies back become plain stores.
+  std::size_t group = 0;
+  for (; group + kGroup <= n; group += kGroup) collide_group(group, kGroup);
+  if (group < n) collide_group(group, n - group);
   return touched;
 }
 
