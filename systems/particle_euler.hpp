@@ -52,7 +52,7 @@ void fused_euler_update(std::size_t n, float h, float* __restrict x, float* __re
 }  // namespace detail
 
 // Advances the particles of `ode` by h in place: symplectic Euler when `symplectic`,
-// explicit Euler otherwise. For ParticleOde on a chunk without springs.
+// explicit Euler otherwise. Springs too: every force is accumulated before the update.
 template <class Executor>
 void fused_particle_euler_step(ParticleOde<Executor>& ode, bool symplectic, double h) {
   const double t = ode.time();

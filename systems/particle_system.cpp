@@ -142,6 +142,7 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
                                          ages ? pool_.column(Attribute::age) + begin : nullptr,
                                          timed ? &s.timings.forces : nullptr},
                             time_);
+  // The Euler methods skip writing dx/dt: their update reads it where the gather makes it.
   if (method == Integrator::euler || method == Integrator::symplectic_euler) {
     fused_particle_euler_step(ode, method == Integrator::symplectic_euler, h);
   } else if (method != Integrator::implicit_euler) {
