@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/parallel.hpp"
+#include "systems/particle_euler.hpp"
 #include "systems/particle_implicit_euler.hpp"
 #include "systems/particle_ode.hpp"
 #include "systems/spring_implicit_euler.hpp"
@@ -18,6 +19,10 @@ namespace plume {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// A chunk is stepped a tile at a time, so that what one pass of the step leaves for the next
+// (state, inverse mass, mass, contacts, forces: 13 KiB for Euler) stays in L1 between passes.
+constexpr std::size_t kTile = 256;
 
 double seconds_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -143,7 +148,10 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
                                          ages ? pool_.column(Attribute::age) + begin : nullptr,
                                          timed ? &s.timings.forces : nullptr},
                             time_);
-  if (method != Integrator::implicit_euler) {
+  // The Euler methods skip writing dx/dt: their update reads it where the gather makes it.
+  if (method == Integrator::euler || method == Integrator::symplectic_euler) {
+    fused_particle_euler_step(ode, method == Integrator::symplectic_euler, h);
+  } else if (method != Integrator::implicit_euler) {
     plume::step(method, ode, h, s.workspace);
   } else if (model_.springs.empty()) {
     particle_implicit_euler_step<Executor>(ode, inverse_mass, velocity_damping(model_.forces), h, s.workspace);
@@ -216,7 +224,10 @@ void ParticleSystem::step(Integrator method, double h) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
       Scratch& scratch = chunk_scratch_->per_thread.local();
       for (std::size_t c = r.begin(); c != r.end(); ++c) {
-        advance_range<SerialExecutor>(method, h, c * kChunk, std::min(n, (c + 1) * kChunk), scratch);
+        const std::size_t end = std::min(n, (c + 1) * kChunk);
+        for (std::size_t tile = c * kChunk; tile < end; tile += kTile) {
+          advance_range<SerialExecutor>(method, h, tile, std::min(end, tile + kTile), scratch);
+        }
       }
     });
   } else {
