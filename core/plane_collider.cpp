@@ -21,7 +21,7 @@ void classify_kernel(const Plane& plane, std::size_t n, const float* __restrict 
     const float vn0 = vx[i] * nx + vy[i] * ny + vz[i] * nz;
     // Rounding leaves a zeroed normal speed a few ulps off zero on tilted planes.
     const std::uint32_t in_front = d0 >= -eps ? kInFront : 0u;
-    const std::uint32_t resting = (d0 < eps) & (vn0 > -1e-6f) ? kResting : 0u;
+    const std::uint32_t resting = ((d0 < eps) & (vn0 > -1e-6f)) ? kResting : 0u;
     contact[i] = in_front | resting;
   }
 }
@@ -97,7 +97,7 @@ void hold_kernel(std::size_t n, const std::uint32_t* __restrict contact, float* 
                  const float* __restrict vz, const float* __restrict x0, const float* __restrict y0,
                  const float* __restrict z0) noexcept {
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t still = (vx[i] == 0.0f) & (vy[i] == 0.0f) & (vz[i] == 0.0f) ? 1u : 0u;
+    const std::uint32_t still = ((vx[i] == 0.0f) & (vy[i] == 0.0f) & (vz[i] == 0.0f)) ? 1u : 0u;
     const std::uint32_t held = still & ((contact[i] & kResting) != 0 ? 1u : 0u);
     const float sx = x0[i], sy = y0[i], sz = z0[i], xi = x[i], yi = y[i], zi = z[i];
     x[i] = held ? sx : xi;
