@@ -12,6 +12,11 @@ namespace {
 
 using json = nlohmann::json;
 
+// Deepest nesting of arrays and objects a document may have. Scenes need six levels; the
+// limit keeps the recursive walks over a document (copies, dumps) off the end of the stack
+// whatever a file holds.
+constexpr std::size_t kMaxNesting = 64;
+
 // 1-based line and column of the byte at `offset` (0-based) of `text`.
 struct TextPosition {
   std::size_t line = 1;
@@ -119,6 +124,10 @@ class DocumentBuilder {
 
   bool open(json&& container) {
     std::string pointer = pointer_of_next_value();
+    if (stack_.size() == kMaxNesting) {
+      throw SceneError(source_ + ": " + pointer + ": malformed JSON: arrays and objects nested deeper than " +
+                       std::to_string(kMaxNesting) + " levels");
+    }
     stack_.push_back(Level{place(std::move(container)), std::move(pointer), {}});
     return true;
   }

@@ -51,6 +51,15 @@ TEST(EffectsJsonDocument, DuplicateKeyIsAnError) {
   EXPECT_EQ(error_of("{\"e\": [{\"name\": \"a\", \"name\": \"b\"}]}"), "doc.json: /e/0/name: duplicate key");
 }
 
+TEST(EffectsJsonDocument, NestingIsLimitedToSixtyFourLevels) {
+  const auto nested = [](std::size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); };
+  EXPECT_TRUE(parse_json_document(nested(64), "doc.json").is_array());
+  const std::string e = error_of("{\"a\": " + nested(100000) + "}");
+  std::string pointer = "/a";
+  for (int level = 1; level < 64; ++level) pointer += "/0";
+  EXPECT_EQ(e, "doc.json: " + pointer + ": malformed JSON: arrays and objects nested deeper than 64 levels");
+}
+
 TEST(EffectsJsonDocument, PointerEscapesSlashAndTilde) {
   EXPECT_EQ(json_pointer_child("/a", "b/c~d"), "/a/b~1c~0d");
   EXPECT_EQ(json_pointer_child("", "x"), "/x");
