@@ -13,12 +13,30 @@ target_compile_options(plume_options INTERFACE
   -fno-trapping-math -fno-math-errno)
 target_include_directories(plume_options INTERFACE ${PROJECT_SOURCE_DIR})
 
-if(PLUME_SANITIZE_ADDRESS AND PLUME_SANITIZE_THREAD)
-  message(FATAL_ERROR "PLUME_SANITIZE_ADDRESS and PLUME_SANITIZE_THREAD exclude each other")
+set(plume_sanitizer_builds 0)
+foreach(option PLUME_SANITIZE_ADDRESS PLUME_SANITIZE_THREAD PLUME_BUILD_FUZZERS)
+  if(${option})
+    math(EXPR plume_sanitizer_builds "${plume_sanitizer_builds} + 1")
+  endif()
+endforeach()
+if(plume_sanitizer_builds GREATER 1)
+  message(FATAL_ERROR "PLUME_SANITIZE_ADDRESS, PLUME_SANITIZE_THREAD and PLUME_BUILD_FUZZERS exclude each other")
 endif()
+# Undefined behaviour stops the program at the first report (-fno-sanitize-recover), so a
+# test or a fuzzer fails on it instead of printing a warning nobody reads.
 if(PLUME_SANITIZE_ADDRESS)
   target_compile_options(plume_options INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(plume_options INTERFACE -fsanitize=address,undefined)
+endif()
+# Fuzzers: every library is instrumented for libFuzzer's coverage and checked by ASan and
+# UBSan; only the fuzz targets themselves link libFuzzer's main (tests/fuzz/).
+if(PLUME_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PLUME_BUILD_FUZZERS needs Clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(plume_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(plume_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(PLUME_SANITIZE_THREAD)
