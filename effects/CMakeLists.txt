@@ -60,6 +60,7 @@ add_executable(plume
   cli/render_command.cpp
   cli/render_progress.cpp
   cli/simulate_command.cpp
+  cli/staging_folder.cpp
   cli/stability_report.cpp
   cli/usage.cpp
   cli/work_precision_plot.cpp)

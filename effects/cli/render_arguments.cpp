@@ -13,14 +13,11 @@
 namespace plume::cli {
 namespace {
 
-// A clip longer than a day of frames at 60 fps is a typo, not a clip.
-constexpr std::uint64_t kMaxFrames = 5'184'000;
-
 std::uint64_t frames_value(std::string_view option, std::string_view text) {
   const auto value = to_unsigned(text);
-  if (!value || *value == 0 || *value > kMaxFrames) {
+  if (!value || *value == 0 || *value > kMaxRenderFrames) {
     throw UsageError(std::string(option) + ": expected a whole number of frames from 1 to " +
-                     std::to_string(kMaxFrames) + ", got " + quoted(text));
+                     std::to_string(kMaxRenderFrames) + ", got " + quoted(text));
   }
   return *value;
 }

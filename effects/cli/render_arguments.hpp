@@ -10,6 +10,10 @@
 
 namespace plume::cli {
 
+// The most frames one render may have, however they are asked for (--frames, --duration,
+// the scene's length): a clip longer than a day of frames at 60 fps is a typo, not a clip.
+inline constexpr std::uint64_t kMaxRenderFrames = 5'184'000;
+
 struct RenderOptions {
   std::optional<std::string> scene;  // none: the built-in showcase
   std::string out = "frames";         // folder the PNG frames go to

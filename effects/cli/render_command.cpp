@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -17,6 +18,7 @@
 
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/render_progress.hpp"
+#include "effects/cli/staging_folder.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/render/contact_sheet.hpp"
 #include "effects/render/png_file.hpp"
@@ -39,10 +41,19 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 // 360.00000000000006 frames); rounding that up would add a frame.
 constexpr double kFrameTolerance = 1e-9;
 
+// The frames to render; a length beyond kMaxRenderFrames is refused (UsageError) before
+// any work, and before the count is converted, since a double may exceed every integer.
 std::uint64_t frame_count(const RenderOptions& options, const Scene& scene, double fps) {
   if (options.frames) return *options.frames;
   const double seconds = options.duration ? *options.duration : static_cast<double>(scene.steps) * scene.dt;
-  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(seconds * fps - kFrameTolerance)));
+  const double frames = std::ceil(seconds * fps - kFrameTolerance);
+  if (!(frames <= static_cast<double>(kMaxRenderFrames))) {
+    char length[96];
+    std::snprintf(length, sizeof length, "%.6g s at %.6g fps is %.6g frames", seconds, fps, frames);
+    throw UsageError(std::string(length) + ", beyond the limit of " + std::to_string(kMaxRenderFrames) +
+                     " frames (a day at 60 fps)");
+  }
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(frames));
 }
 
 // out/frame_0000.png: at least four digits, more for clips of 10,000 frames or longer.
@@ -52,11 +63,12 @@ class FrameNames {
     for (std::uint64_t n = frames - 1; n >= 10; n /= 10) ++digits_;
     digits_ = std::max(digits_, 4);
   }
-  [[nodiscard]] fs::path operator()(std::uint64_t frame) const {
+  [[nodiscard]] std::string file_name(std::uint64_t frame) const {
     std::string number = std::to_string(frame);
     number.insert(0, static_cast<std::size_t>(std::max(0, digits_ - static_cast<int>(number.size()))), '0');
-    return folder_ / ("frame_" + number + ".png");
+    return "frame_" + number + ".png";
   }
+  [[nodiscard]] fs::path operator()(std::uint64_t frame) const { return folder_ / file_name(frame); }
 
  private:
   fs::path folder_;
@@ -127,10 +139,13 @@ void render(const RenderOptions& options, std::FILE* out) {
   for (std::uint64_t i = 0; i < frames; ++i) refuse_existing(names(i), options.force);
   if (options.video) refuse_existing(*options.video, options.force);
   if (options.contact_sheet) refuse_existing(*options.contact_sheet, options.force);
-  prepare_folder(options.out);
   std::optional<AtomicOutputFile> video_file, sheet_file;
   if (options.video) video_file.emplace(*options.video);
   if (options.contact_sheet) sheet_file.emplace(*options.contact_sheet);
+  prepare_folder(options.out);
+  // The frames appear under their names together, once the whole clip (and its video) is
+  // done: a run that fails part way leaves no partial clip.
+  const StagingFolder staging(options.out);
 
   // llvmpipe rasterises on threads of its own, as many as cores unless told: a count
   // asked for holds there too, unless the environment already says.
@@ -169,9 +184,9 @@ void render(const RenderOptions& options, std::FILE* out) {
     totals.draw += seconds_since(t);
 
     t = Clock::now();
-    const fs::path name = names(i);
-    AtomicOutputFile frame_file(name);
-    write_png(frame_file.stream(), *image, name);
+    const fs::path staged = staging.staged(names.file_name(i));
+    AtomicOutputFile frame_file(staged);
+    write_png(frame_file.stream(), *image, staged);
     frame_file.commit();
     if (video) video->write(*image);
     if (sheet) sheet->add(i, *image);
@@ -180,14 +195,11 @@ void render(const RenderOptions& options, std::FILE* out) {
   }
   progress.finish();
 
-  if (video) {
-    video->finish();
-    video_file->commit();
-  }
-  if (sheet) {
-    write_png(sheet_file->stream(), sheet->image(), *options.contact_sheet);
-    sheet_file->commit();
-  }
+  if (video) video->finish();
+  if (sheet) write_png(sheet_file->stream(), sheet->image(), *options.contact_sheet);
+  for (std::uint64_t i = 0; i < frames; ++i) staging.publish(names.file_name(i));
+  if (video_file) video_file->commit();
+  if (sheet_file) sheet_file->commit();
   print_summary(out, options, names, frames, fps, totals, seconds_since(start), arena.max_concurrency());
 }
 

@@ -9,8 +9,10 @@ namespace plume::cli {
 // frame off-screen and writes it as out/frame_NNNN.png, feeds it to ffmpeg for --video and
 // keeps a tile of it for --contact-sheet; reports progress and a summary on `out`.
 // Every output is checked before any work: existing files are refused without --force
-// (UsageError), a missing ffmpeg is reported (RenderError). Each file appears under its
-// name only once complete. Throws SceneError for a bad scene, OutputError when writing fails.
+// (UsageError), as is a clip longer than kMaxRenderFrames; a missing ffmpeg is reported
+// (RenderError), and an output folder that cannot be written (OutputError). The frames, the
+// video and the contact sheet appear under their names only once the whole clip is done,
+// so a run that fails leaves none of them half-made. Throws SceneError for a bad scene.
 void render(const RenderOptions& options, std::FILE* out);
 
 }  // namespace plume::cli

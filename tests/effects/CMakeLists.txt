@@ -17,6 +17,7 @@ plume_test_binary(plume_effects_tests
   tableau_file_test.cpp
   accuracy_command_test.cpp
   render_command_test.cpp
+  output_folder_test.cpp
   showcase_scene_test.cpp
   render/contact_sheet_test.cpp
   render/depth_sort_test.cpp

@@ -146,8 +146,21 @@ TEST_F(RenderCli, AnEncoderThatFailsLeavesNoVideoUnderItsName) {
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.err.find("ffmpeg"), std::string::npos) << run.err;
   EXPECT_EQ(work_files(), (std::vector<std::string>{"bin", "clip", "tiny.json"})) << "no video, no temporary";
-  // Whatever frames were written are whole PNGs.
-  for (const std::string& frame : files_in("clip")) EXPECT_EQ(read_png(work("clip/" + frame)).width, 32) << frame;
+  EXPECT_TRUE(files_in("clip").empty()) << "no partial clip";
+}
+
+TEST_F(RenderCli, AFailedRunOverAnOldClipKeepsTheOldClip) {
+  ASSERT_EQ(plume("render " + tiny() + " --out " + out("clip") + " --size 32x18 --frames 3").status, 0);
+  const std::string old_frame = read_file(work("clip/frame_0002.png"));
+  fs::create_directories(work("bin"));
+  std::ofstream(work("bin/ffmpeg")) << "#!/bin/sh\nexit 3\n";
+  chmod(work("bin/ffmpeg").c_str(), 0755);
+  const ProgramRun run = plume("render " + tiny() + " --out " + out("clip") + " --size 48x27 --frames 3 --force " +
+                                   "--video " + out("clip.mp4"),
+                               "PATH='" + work("bin") + ":/usr/bin:/bin'");
+  EXPECT_EQ(run.status, 1);
+  EXPECT_EQ(files_in("clip"), (std::vector<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png"}));
+  EXPECT_EQ(read_file(work("clip/frame_0002.png")), old_frame) << "the old frame, not a new one";
 }
 
 TEST_F(RenderCli, TheShowcaseRendersWithNoSceneGiven) {
@@ -163,6 +176,7 @@ TEST_F(RenderCli, BadInputIsAClearErrorAndWritesNothing) {
     std::string error;
   };
   write("bad.json", R"({"effects": [{"type": "fire", "rate": -5}]})");
+  write("long.json", R"({"duration": 86400000, "effects": [{"type": "fire"}]})");
   const std::vector<Case> cases = {
       {"'" + work("missing.json") + "'", "plume: cannot read scene file \"" + work("missing.json") + "\""},
       {"'" + work("bad.json") + "'", "/effects/0/rate"},
@@ -170,6 +184,13 @@ TEST_F(RenderCli, BadInputIsAClearErrorAndWritesNothing) {
       {tiny() + " --size 100000x10", "got \"100000x10\""},
       {tiny() + " --size 64", "got \"64\""},
       {tiny() + " --frames 0", "plume: --frames: expected a whole number of frames"},
+      {tiny() + " --size 8193x720", "plume: --size: expected WIDTHxHEIGHT, each from 1 to 8192 pixels, got \"8193x720\""},
+      {tiny() + " --size 1280x8193", "got \"1280x8193\""},
+      {tiny() + " --frames 5184001",
+       "plume: --frames: expected a whole number of frames from 1 to 5184000, got \"5184001\""},
+      {tiny() + " --duration 1e9",
+       "plume: 1e+09 s at 30 fps is 3e+10 frames, beyond the limit of 5184000 frames (a day at 60 fps)"},
+      {"'" + work("long.json") + "'", "plume: 8.64e+07 s at 60 fps is 5.184e+09 frames, beyond the limit of 5184000"},
       {tiny() + " --frames 3 --duration 1", "plume: give --frames or --duration, not both"},
       {tiny() + " --fps -2", "plume: --fps: expected a positive number"},
       {tiny() + " --frame 3", "unknown option \"--frame\" (did you mean \"--frames\"?)"},
