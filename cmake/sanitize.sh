@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Builds the test suite with a sanitizer in a build folder of its own and runs it:
+#   cmake/sanitize.sh address   AddressSanitizer + UndefinedBehaviorSanitizer, every test
+#   cmake/sanitize.sh thread    ThreadSanitizer, the tests that step pools on many threads
+# The build goes to build-asan/ or build-tsan/ (or $PLUME_SANITIZE_BUILD_DIR). Any report
+# fails the run: UBSan and TSan halt at the first one, ASan always does.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+jobs=${PLUME_JOBS:-$(nproc)}
+
+case "${1:-}" in
+  address)
+    build=${PLUME_SANITIZE_BUILD_DIR:-$root/build-asan}
+    option=PLUME_SANITIZE_ADDRESS
+    targets=(plume_core_tests plume_systems_tests plume_emitters_tests plume_effects_tests)
+    # Leaks are errors too, except those made inside Mesa's OSMesa, which the renderer
+    # tests draw with and which keeps some records until exit (cmake/lsan.supp).
+    export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:detect_stack_use_after_return=1}
+    export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/cmake/lsan.supp:print_suppressions=0}
+    export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+    extra_options=()
+    ctest_selection=()
+    ;;
+  thread)
+    build=${PLUME_SANITIZE_BUILD_DIR:-$root/build-tsan}
+    option=PLUME_SANITIZE_THREAD
+    targets=(plume_core_tests plume_systems_tests plume_effects_tests)
+    # Against a oneTBB built with TSan (cmake/tsan_tbb.sh), so that TSan sees TBB's own
+    # hand-overs between threads.
+    "$root/cmake/tsan_tbb.sh" "$build/onetbb-tsan"
+    extra_options=(-DTBB_DIR="$build/onetbb-tsan/install/lib/cmake/TBB")
+    export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
+    # The tests that run pools, springs, sorts and worlds on several threads: determinism
+    # over thread counts, the parallel algebra and the World. The end-to-end CLI tests are
+    # left out (they spawn the plume program, whose own threads are the same code paths as
+    # the World tests, ten times slower under TSan), and so is the renderer (Mesa's
+    # llvmpipe threads are not instrumented, so TSan cannot see their synchronisation).
+    ctest_selection=(-R 'ThreadCount|Threads|Parallel|Determinism|EffectsWorld\.|WorldAdvance\.|DepthSort\.'
+                     -E 'Cli\.|PlumeCommands\.|Renderer\.')
+    ;;
+  *)
+    echo "usage: cmake/sanitize.sh address|thread" >&2
+    exit 2
+    ;;
+esac
+
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -D$option=ON \
+  -DPLUME_BUILD_BENCHMARKS=OFF -DPLUME_BUILD_TESTS=ON "${extra_options[@]}" >/dev/null
+cmake --build "$build" -j"$jobs" --target "${targets[@]}"
+ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 600 "${ctest_selection[@]}"
