@@ -158,7 +158,8 @@ TEST(Renderer, HalfTransparentSpritesLetWhatIsBehindShowThrough) {
   Renderer renderer(kWidth, kHeight, black());
   // Big sprites, so that the falloff at the centre pixel is 1 to within 0.2%.
   const ParticlePool pool = pool_of({{{0, 0, -2}, {0, 0, 1, 1}, 7.5f}, {{0, 0, 2}, {1, 0, 0, 0.5f}, 5.0f}});
-  const std::uint8_t* centre = draw(renderer, {{&pool, BlendMode::alpha}}).pixel(kWidth / 2, kHeight / 2);
+  const Image image = draw(renderer, {{&pool, BlendMode::alpha}});
+  const std::uint8_t* centre = image.pixel(kWidth / 2, kHeight / 2);
   // Premultiplied "over": red 0.5 over blue gives (0.5, 0, 0.5) at the centre.
   EXPECT_NEAR(centre[0], 128, 2);
   EXPECT_NEAR(centre[2], 128, 2);
