@@ -64,6 +64,7 @@ add_executable(plume
   cli/render_progress.cpp
   cli/simulate_command.cpp
   cli/simulation_fault.cpp
+  cli/staging_folder.cpp
   cli/stability_report.cpp
   cli/usage.cpp
   cli/work_precision_plot.cpp)
