@@ -94,7 +94,10 @@ World::World(Scene scene, WorldOptions options)
   if (options_.arena != nullptr) {
     arena_ = options_.arena;
   } else {
-    own_arena_.emplace(options_.threads == 0 ? tbb::task_arena::automatic : options_.threads);
+    // A prvalue: emplace takes its argument by reference, and task_arena::automatic is a
+    // static member without a definition to refer to.
+    const int concurrency = options_.threads == 0 ? int{tbb::task_arena::automatic} : options_.threads;
+    own_arena_.emplace(concurrency);
     arena_ = &*own_arena_;
   }
   const SceneContext context{forces_, planes_, dt_, seed_};
