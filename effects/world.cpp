@@ -127,21 +127,14 @@ void World::begin_events() noexcept {
   events_.erase(events_.begin(), events_.begin() + static_cast<std::ptrdiff_t>(events_seen_));
 }
 
-const EffectRules& World::rules_for(std::string_view name, std::string_view type) const {
+EffectRules World::rules_for(std::string_view name, std::string_view type) const {
   for (const EffectRules& rules : options_.rules) {
     if (rules.effect == name) return rules;
   }
   for (const EffectRules& rules : options_.rules) {
     if (rules.effect == type) return rules;
   }
-  static const EffectRules defaults[] = {default_rules("particles"), default_rules("smoke"),
-                                         default_rules("fire"),      default_rules("snow"),
-                                         default_rules("fireworks"), default_rules("cloth"),
-                                         default_rules("jello")};
-  for (const EffectRules& rules : defaults) {
-    if (rules.effect == type) return rules;
-  }
-  throw std::logic_error("no default rules for effect type " + std::string(type));
+  return default_rules(type);
 }
 
 World::Template& World::template_for(std::string_view effect) {

@@ -166,7 +166,7 @@ class World {
   void update_views();
   void reserve_views();
   void begin_events() noexcept;
-  [[nodiscard]] const EffectRules& rules_for(std::string_view name, std::string_view type) const;
+  [[nodiscard]] EffectRules rules_for(std::string_view name, std::string_view type) const;
   [[nodiscard]] std::optional<std::size_t> slot_of(EffectHandle handle) const noexcept;
   Template& template_for(std::string_view effect);
   Template& add_template(EffectDescription description);
