@@ -10,7 +10,7 @@ add_executable(plume_bench
   w6_render_bench.cpp
   ${PROJECT_SOURCE_DIR}/tests/core/allocation_counter.cpp)
 # plume_osmesa: W6's bare draw calls OpenGL itself.
-target_link_libraries(plume_bench PRIVATE plume::effects plume_game_loop_demo benchmark::benchmark plume_osmesa)
+target_link_libraries(plume_bench PRIVATE plume::render plume_game_loop_demo benchmark::benchmark plume_osmesa)
 # W5 counts heap allocations with the test suite's counter, which wraps malloc.
 target_link_options(plume_bench PRIVATE "LINKER:--wrap=malloc")
 set_target_properties(plume_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

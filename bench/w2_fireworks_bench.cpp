@@ -10,7 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/bench_arena.hpp"
-#include "effects/effect_builder.hpp"
+#include "effects/presets/effect_builder.hpp"
 
 namespace plume::bench {
 namespace {

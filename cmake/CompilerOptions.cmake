@@ -11,7 +11,7 @@ target_compile_options(plume_options INTERFACE
   # what vectorises the branch-free kernels (collisions, fields). Unlike -ffast-math this
   # changes no result: every operation is still IEEE-rounded and in source order.
   -fno-trapping-math -fno-math-errno)
-target_include_directories(plume_options INTERFACE ${PROJECT_SOURCE_DIR})
+target_include_directories(plume_options INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 
 set(plume_sanitizer_builds 0)
 foreach(option PLUME_SANITIZE_ADDRESS PLUME_SANITIZE_THREAD PLUME_BUILD_FUZZERS)

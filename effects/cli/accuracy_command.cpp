@@ -10,9 +10,9 @@
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/cli/work_precision_plot.hpp"
-#include "effects/program_on_path.hpp"
-#include "effects/closest_match.hpp"
-#include "effects/tableau_file.hpp"
+#include "effects/render/program_on_path.hpp"
+#include "effects/scene/closest_match.hpp"
+#include "effects/scene/tableau_file.hpp"
 #include "systems/reference/accuracy_study.hpp"
 
 namespace plume::cli {

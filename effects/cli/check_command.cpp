@@ -4,10 +4,10 @@
 #include <string>
 
 #include "effects/cli/report_format.hpp"
-#include "effects/effect_builder.hpp"
-#include "effects/particle_budget.hpp"
-#include "effects/preset_catalogue.hpp"
-#include "effects/scene.hpp"
+#include "effects/presets/effect_builder.hpp"
+#include "effects/world/particle_budget.hpp"
+#include "effects/presets/preset_catalogue.hpp"
+#include "effects/scene/scene.hpp"
 
 namespace plume::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "effects/world.hpp"
+#include "effects/world/world.hpp"
 
 namespace plume::cli {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "effects/preset_catalogue.hpp"
+#include "effects/presets/preset_catalogue.hpp"
 
 namespace plume::cli {
 

@@ -19,7 +19,7 @@
 #include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/usage.hpp"
 #include "effects/cli/usage_error.hpp"
-#include "effects/scene_error.hpp"
+#include "plume/scene_error.hpp"
 
 namespace {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "effects/cli/usage_error.hpp"
-#include "effects/closest_match.hpp"
-#include "effects/world_options.hpp"
+#include "effects/scene/closest_match.hpp"
+#include "plume/world_options.hpp"
 
 namespace plume::cli {
 

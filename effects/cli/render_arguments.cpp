@@ -8,7 +8,7 @@
 #include "effects/cli/option_values.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/render/gl_context.hpp"
-#include "effects/world_options.hpp"
+#include "plume/world_options.hpp"
 
 namespace plume::cli {
 namespace {

@@ -26,9 +26,9 @@
 #include "effects/render/renderer.hpp"
 #include "effects/render/video_encoder.hpp"
 #include "effects/render/world_render_scene.hpp"
-#include "effects/scene.hpp"
-#include "effects/showcase_scene.hpp"
-#include "effects/world.hpp"
+#include "effects/scene/scene.hpp"
+#include "effects/scene/showcase_scene.hpp"
+#include "effects/world/world.hpp"
 
 namespace plume::cli {
 namespace {

@@ -14,8 +14,8 @@
 #include "effects/cli/report_format.hpp"
 #include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/stability_report.hpp"
-#include "effects/scene.hpp"
-#include "effects/world.hpp"
+#include "effects/scene/scene.hpp"
+#include "effects/world/world.hpp"
 
 namespace plume::cli {
 namespace {

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <stdexcept>
 
-#include "effects/world.hpp"
+#include "effects/world/world.hpp"
 
 namespace plume::cli {
 

@@ -13,7 +13,7 @@
 #include <optional>
 #include <vector>
 
-#include "effects/world.hpp"
+#include "effects/world/world.hpp"
 
 namespace plume::cli {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "effects/scene.hpp"
+#include "effects/scene/scene.hpp"
 
 namespace plume {
 namespace {

@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <span>
 
-#include "effects/world.hpp"
+#include "effects/world/world.hpp"
 
 namespace plume {
 

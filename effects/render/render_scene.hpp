@@ -6,8 +6,8 @@
 #include "core/forces/spring_set.hpp"
 #include "core/particle_pool.hpp"
 #include "core/plane_collider.hpp"
-#include "effects/blend_mode.hpp"
-#include "effects/camera.hpp"
+#include "plume/blend_mode.hpp"
+#include "plume/camera.hpp"
 
 namespace plume {
 

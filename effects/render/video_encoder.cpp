@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "effects/program_on_path.hpp"
+#include "effects/render/program_on_path.hpp"
 #include "effects/render/render_error.hpp"
 
 extern char** environ;

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 
 #include "core/vec3.hpp"
-#include "effects/camera.hpp"
+#include "plume/camera.hpp"
 
 namespace plume {
 

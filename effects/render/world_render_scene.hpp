@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "effects/render/render_scene.hpp"
-#include "effects/world.hpp"
+#include "effects/world/world.hpp"
 
 namespace plume {
 

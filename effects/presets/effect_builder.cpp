@@ -1,0 +1,58 @@
+#include "effects/presets/effect_builder.hpp"
+
+#include <string_view>
+
+#include "core/random.hpp"
+
+namespace plume {
+namespace {
+
+// FNV-1a of a name: folds the effect's name into its random keys.
+std::uint64_t name_key(std::string_view name) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : name) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+// Streams 0 and 1 of a name key the effect as built; 2 + n its n-th trigger.
+std::uint64_t trigger_seed(std::uint64_t scene_seed, std::string_view name, std::uint64_t n) {
+  return random_bits(scene_seed, name_key(name), 2 + n);
+}
+
+Effect build_effect(const EffectDescription& d, const SceneContext& scene) {
+  const std::uint64_t seed = random_bits(scene.seed, name_key(d.name), 0);
+  const BlueprintContext context{scene.forces, scene.planes, scene.dt,
+                                 static_cast<std::uint32_t>(random_bits(scene.seed, name_key(d.name), 1))};
+  struct Builder {
+    const EffectDescription& d;
+    const SceneContext& scene;
+    const BlueprintContext& context;
+    std::uint64_t seed;
+
+    Effect operator()(const ParticlesEffect& e) const {
+      return Effect(d.name, d.type, d.placement, build_system(e, scene.forces, scene.planes));
+    }
+    Effect operator()(const ClothEffect& e) const {
+      return Effect(d.name, d.type, d.placement, build_cloth_system(e, d.placement, scene.forces, scene.planes));
+    }
+    Effect operator()(const JelloEffect& e) const {
+      return Effect(d.name, d.type, d.placement, build_jello_system(e, d.placement, scene.forces, scene.planes));
+    }
+    Effect operator()(const EmitterEffect& e) const {
+      std::vector<LayerBlueprint> layers;
+      layers.push_back(emitter_effect_layer(d.type, e.parameters, context));
+      return Effect(d.name, d.type, e.parameters.blend, d.placement, std::move(layers), seed);
+    }
+    Effect operator()(const FireworksEffect& e) const {
+      return Effect(d.name, d.type, e.parameters.blend, d.placement, fireworks_layers(e.parameters, context), seed);
+    }
+  };
+  return std::visit(Builder{d, scene, context, seed}, d.kind);
+}
+
+}  // namespace plume

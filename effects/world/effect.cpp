@@ -1,0 +1,213 @@
+#include "effects/world/effect.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include "core/random.hpp"
+
+namespace plume {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+Effect::Effect(std::string name, std::string type, BlendMode blend, EffectPlacement placement,
+               std::vector<LayerBlueprint> layers, std::uint64_t seed)
+    : name_(std::move(name)), type_(std::move(type)), blend_(blend), placement_(placement),
+      anchor_time_(placement.start) {
+  layers_.reserve(layers.size());
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    EffectLayer layer{std::move(layers[i]), random_bits(seed, i, 0), std::nullopt, std::nullopt};
+    if (layer.blueprint.emitter) layer.schedule.emplace(*layer.blueprint.emitter);
+    layers_.push_back(std::move(layer));
+  }
+}
+
+Effect::Effect(std::string name, std::string type, EffectPlacement placement, ParticleSystem system)
+    : name_(std::move(name)), type_(std::move(type)), placement_(placement), anchor_time_(placement.start) {
+  EffectLayer layer;
+  layer.blueprint.name = type_;
+  layer.system.emplace(std::move(system));
+  layers_.push_back(std::move(layer));
+  fixed_set_ = true;
+  peak_alive_ = alive();
+  stage_ = Stage::running;
+}
+
+void Effect::measure_phases(bool on) {
+  measuring_ = on;
+  for (EffectLayer& layer : layers_) {
+    if (layer.system) layer.system->measure_phases(on);
+  }
+}
+
+void Effect::allocate() {
+  for (EffectLayer& layer : layers_) {
+    layer.system.emplace(layer.blueprint.pool, layer.blueprint.model, time_);
+    layer.system->keep_deaths(layer.blueprint.death_burst.has_value());
+    layer.system->measure_phases(measuring_);
+  }
+  stage_ = Stage::running;
+}
+
+void Effect::release() {
+  stage_ = Stage::finished;
+  if (reusable_) return;
+  for (EffectLayer& layer : layers_) {
+    released_overflow_ += layer.system->pool().overflowed();
+    released_particle_steps_ += layer.system->particle_steps();
+    released_timings_ += layer.system->timings();
+    layer.system.reset();
+  }
+}
+
+void Effect::make_reusable() {
+  if (reusable_ || fixed_set_) return;
+  reusable_ = true;
+  allocate();
+  stage_ = Stage::finished;
+}
+
+void Effect::restart(const EffectPlacement& placement, double t, std::uint64_t seed, float rate_scale) {
+  placement_ = placement;
+  anchor_time_ = placement.start;
+  time_ = t;
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
+    EffectLayer& layer = layers_[i];
+    layer.seed = random_bits(seed, i, 0);
+    if (layer.blueprint.emitter) layer.schedule.emplace(*layer.blueprint.emitter, rate_scale);
+    layer.system->restart(t);
+  }
+  stage_ = t < placement.start ? Stage::waiting : Stage::running;
+}
+
+void Effect::stop() {
+  if (stage_ == Stage::finished) return;
+  placement_.end = std::min(placement_.end, std::max(time_, placement_.start));
+  if (stage_ == Stage::waiting || fixed_set_ || alive() == 0) release();
+}
+
+void Effect::halt() {
+  if (stage_ == Stage::finished) return;
+  for (EffectLayer& layer : layers_) {
+    if (layer.system) layer.system->pool().clear();
+  }
+  release();
+}
+
+void Effect::move(Vec3f position, Vec3f velocity) {
+  placement_.position = position;
+  placement_.velocity = velocity;
+  anchor_time_ = std::max(time_, placement_.start);
+}
+
+void Effect::cap_particles(std::size_t most) {
+  if (fixed_set_ || layers_.front().system) return;  // built as it is, or allocated already
+  std::size_t total = 0;
+  for (const EffectLayer& layer : layers_) total += layer.blueprint.pool.capacity;
+  if (total <= most) return;
+  // Each layer keeps its share of the whole: capacity_i * most / total, rounded down.
+  for (EffectLayer& layer : layers_) {
+    const double share = static_cast<double>(layer.blueprint.pool.capacity) * static_cast<double>(most);
+    layer.blueprint.pool.capacity = static_cast<std::size_t>(share / static_cast<double>(total));
+  }
+}
+
+Vec3f Effect::emitter_position_at(double t) const noexcept {
+  return placement_.position + placement_.velocity * static_cast<float>(t - anchor_time_);
+}
+
+// The share of `due` the budget allows; the rest is counted as left out.
+std::uint64_t Effect::take(std::uint64_t due, std::uint64_t& allowance) noexcept {
+  const std::uint64_t granted = std::min(due, allowance);
+  budget_limited_ += due - granted;
+  return granted;
+}
+
+// The emitters' share of [t, t + dt): the part of it inside [start, end), in the
+// emitter's own time. New particles appear where the emitter is at the end of the step.
+void Effect::emit(double dt, std::uint64_t& allowance) {
+  const double t = time_;
+  const double from = std::max(t, placement_.start) - placement_.start;
+  const double to = std::min(t + dt, placement_.end) - placement_.start;
+  const auto started = measuring_ ? Clock::now() : Clock::time_point{};
+  for (EffectLayer& layer : layers_) {
+    const LayerBlueprint& b = layer.blueprint;
+    if (b.death_burst) {
+      ParticleSystem& target = *layers_[b.burst_target].system;
+      const std::span<const ParticleDeath> deaths = layer.system->deaths();
+      const std::uint64_t asked = static_cast<std::uint64_t>(deaths.size()) * b.death_burst->count;
+      const std::uint64_t spawned = burst_deaths(*b.death_burst, deaths, target.pool(), layer.seed, take(asked, allowance));
+      allowance -= std::min(allowance, spawned);
+      spawned_ += spawned;
+    }
+    if (b.emitter && to > from) {
+      const std::uint64_t due = take(layer.schedule->due(*b.emitter, from, to - from), allowance);
+      const EmitterPlacement where{emitter_position_at(t + dt), placement_.velocity};
+      const std::size_t spawned = spawn_particles(*b.emitter, layer.system->pool(), due, where, layer.seed);
+      allowance -= std::min<std::uint64_t>(allowance, spawned);
+      spawned_ += spawned;
+    }
+  }
+  if (measuring_) emit_seconds_ += std::chrono::duration<double>(Clock::now() - started).count();
+}
+
+void Effect::step(Integrator method, double dt) {
+  std::uint64_t unlimited = std::numeric_limits<std::uint64_t>::max();
+  step(method, dt, unlimited);
+}
+
+void Effect::step(Integrator method, double dt, std::uint64_t& allowance) {
+  if (stage_ == Stage::finished) return;
+  if (stage_ == Stage::waiting) {
+    if (time_ + dt <= placement_.start) {
+      time_ += dt;
+      return;
+    }
+    if (!layers_.front().system) allocate();
+    stage_ = Stage::running;
+  }
+  for (EffectLayer& layer : layers_) layer.system->step(method, dt);
+  emit(dt, allowance);
+  time_ += dt;
+  const std::size_t live = alive();
+  peak_alive_ = std::max(peak_alive_, live);
+  const bool emitting = time_ < placement_.end;
+  if (!emitting && live == 0) release();
+}
+
+std::size_t Effect::alive() const noexcept {
+  std::size_t n = 0;
+  for (const EffectLayer& layer : layers_) n += layer.system ? layer.system->pool().alive() : 0;
+  return n;
+}
+
+std::size_t Effect::bytes() const noexcept {
+  std::size_t n = 0;
+  for (const EffectLayer& layer : layers_) n += layer.system ? layer.system->pool().bytes() : 0;
+  return n;
+}
+
+std::uint64_t Effect::overflowed() const noexcept {
+  std::uint64_t n = released_overflow_;
+  for (const EffectLayer& layer : layers_) n += layer.system ? layer.system->pool().overflowed() : 0;
+  return n;
+}
+
+std::uint64_t Effect::particle_steps() const noexcept {
+  std::uint64_t n = released_particle_steps_;
+  for (const EffectLayer& layer : layers_) n += layer.system ? layer.system->particle_steps() : 0;
+  return n;
+}
+
+StepTimings Effect::timings() const noexcept {
+  StepTimings total = released_timings_;
+  for (const EffectLayer& layer : layers_) {
+    if (layer.system) total += layer.system->timings();
+  }
+  return total;
+}
+
+}  // namespace plume

@@ -1,0 +1,25 @@
+#pragma once
+// A read-only view of one layer's live particles, as World::particles() hands them out:
+// columns of `count` floats, valid until the World next steps. Colour and size are empty
+// where the layer has no such columns.
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+#include "plume/blend_mode.hpp"
+#include "plume/effect_handle.hpp"
+
+namespace plume {
+
+struct ParticleView {
+  EffectHandle effect;
+  std::string_view effect_name;  // "chimney"
+  std::string_view layer_name;   // "sparks"
+  BlendMode blend = BlendMode::alpha;
+  std::size_t count = 0;
+  std::span<const float> x, y, z;     // m
+  std::span<const float> vx, vy, vz;  // m/s: draw at x + alpha dt v to interpolate (World::interpolation)
+  std::span<const float> red, green, blue, alpha, size;
+};
+
+}  // namespace plume

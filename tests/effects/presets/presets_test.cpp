@@ -1,0 +1,154 @@
+// Each preset does what it is for, checked on its physics, not on snapshots: snow settles
+// and stays, smoke rises, fire burns out within its lifetime, a rocket bursts into exactly
+// its sparks, pools never exceed their capacity, and every preset is thread-count invariant.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <string>
+
+#include "effects/scene/scene.hpp"
+#include "effects/world/world.hpp"
+
+namespace plume {
+namespace {
+
+const tbb::global_control allow_oversubscription(tbb::global_control::max_allowed_parallelism, 8);
+
+World world_of(const std::string& effects, int threads = 2, const std::string& globals = "") {
+  return World(parse_scene("{" + globals + R"("effects": [)" + effects + "]}", "presets.json"), {.threads = threads});
+}
+
+void run(World& world, double seconds) {
+  const auto steps = static_cast<std::size_t>(std::llround(seconds / world.dt()));
+  for (std::size_t i = 0; i < steps; ++i) world.step();
+}
+
+const ParticlePool& pool_of(const World& world, std::size_t effect = 0, std::size_t layer = 0) {
+  return world.effects()[effect].system(layer)->pool();
+}
+
+TEST(EffectPresets, SnowSettlesOnTheGroundAndStays) {
+  // Flakes from 3 m land within a few seconds (slower where eddies hold them up); from then
+  // on each must hold its place exactly.
+  World world = world_of(R"({"type": "snow", "position": [0, 3, 0], "rate": 400, "end": 1})");
+  run(world, 8.0);
+  const ParticlePool& snow = pool_of(world);
+  ASSERT_GT(snow.alive(), 350u);
+  std::vector<float> x(snow.live(Attribute::px).begin(), snow.live(Attribute::px).end());
+  std::vector<float> z(snow.live(Attribute::pz).begin(), snow.live(Attribute::pz).end());
+  for (std::size_t i = 0; i < snow.alive(); ++i) {
+    ASSERT_NEAR(snow.column(Attribute::py)[i], 0.0f, 1e-3f) << "flake " << i << " is not on the ground";
+    ASSERT_EQ(snow.column(Attribute::vx)[i], 0.0f);
+    ASSERT_EQ(snow.column(Attribute::vz)[i], 0.0f);
+  }
+  run(world, 3.0);  // gusts come and go; nobody dies yet (lifetimes 14-16 s), so indices hold
+  ASSERT_EQ(snow.alive(), x.size());
+  for (std::size_t i = 0; i < snow.alive(); ++i) {
+    ASSERT_EQ(snow.column(Attribute::px)[i], x[i]) << "flake " << i << " slid";
+    ASSERT_EQ(snow.column(Attribute::pz)[i], z[i]) << "flake " << i << " slid";
+    ASSERT_NEAR(snow.column(Attribute::py)[i], 0.0f, 1e-3f);
+  }
+}
+
+TEST(EffectPresets, SmokesMeanHeightRises) {
+  World world = world_of(R"({"type": "smoke", "position": [0, 1, 0], "rate": 200})");
+  double previous = 1.0;
+  for (int second = 1; second <= 4; ++second) {
+    run(world, 1.0);
+    const ParticlePool& smoke = pool_of(world);
+    double mean = 0.0;
+    for (float y : smoke.live(Attribute::py)) mean += y;
+    mean /= static_cast<double>(smoke.alive());
+    // The plume grows upwards as it fills: its mean height climbs second after second.
+    EXPECT_GT(mean, previous + 0.2) << "after " << second << " s";
+    previous = mean;
+  }
+  // Older puffs are larger and fainter, as the look says.
+  const ParticlePool& smoke = pool_of(world);
+  EXPECT_GT(*std::max_element(smoke.live(Attribute::size).begin(), smoke.live(Attribute::size).end()), 1.0f);
+}
+
+TEST(EffectPresets, FireBurnsOutWithinItsLifetime) {
+  // Lifetimes at most 0.9 s: 0.9 s after the fire stops emitting, nothing is left.
+  World world = world_of(R"({"type": "fire", "end": 0.5, "rate": 2000})");
+  run(world, 0.5);
+  const Effect& fire = world.effects()[0];
+  ASSERT_GT(fire.alive(), 500u);
+  for (std::size_t i = 0; i < fire.alive(); ++i) {
+    const ParticlePool& pool = pool_of(world);
+    ASSERT_LT(pool.column(Attribute::age)[i], pool.column(Attribute::lifetime)[i]);
+    ASSERT_LE(pool.column(Attribute::lifetime)[i], 0.9f);
+  }
+  run(world, 0.9 + world.dt());
+  EXPECT_EQ(fire.alive(), 0u);
+  EXPECT_EQ(fire.stage(), Effect::Stage::finished);
+  EXPECT_EQ(fire.bytes(), 0u);
+  EXPECT_EQ(fire.spawned(), 1000u);  // 2000 /s for 0.5 s
+}
+
+TEST(EffectPresets, ARocketBurstsIntoExactlyItsSparks) {
+  // One rocket (a burst of one at 0 s), fuse 1 s, 137 sparks.
+  World world = world_of(R"({"type": "fireworks", "rate": 0, "bursts": [{"time": 0, "count": 1}],
+                             "lifetime": 1, "sparks": 137, "spark_lifetime": [2, 3]})");
+  run(world, 0.5);
+  EXPECT_EQ(pool_of(world, 0, 0).alive(), 1u);
+  EXPECT_EQ(pool_of(world, 0, 1).alive(), 0u);
+  const float rocket_vy = pool_of(world, 0, 0).column(Attribute::vy)[0];
+  EXPECT_GT(rocket_vy, 5.0f);
+  run(world, 0.6);
+  EXPECT_EQ(pool_of(world, 0, 0).alive(), 0u);
+  const ParticlePool& sparks = pool_of(world, 0, 1);
+  ASSERT_EQ(sparks.alive(), 137u);
+  EXPECT_EQ(world.effects()[0].spawned(), 138u);
+  // The shell flies out around the rocket and carries 0.3 of its upward speed.
+  double mean_vy = 0.0;
+  for (float vy : sparks.live(Attribute::vy)) mean_vy += vy / 137.0;
+  EXPECT_GT(mean_vy, 0.0);
+  // Sparks fade out within their lives.
+  const float alpha_at_burst = sparks.column(Attribute::alpha)[0];
+  run(world, 1.8);  // none has died yet (lifetimes from 2 s), so slot 0 holds the same spark
+  EXPECT_LT(sparks.column(Attribute::alpha)[0], alpha_at_burst);
+  run(world, 1.2);
+  EXPECT_EQ(world.effects()[0].alive(), 0u);
+}
+
+TEST(EffectPresets, APoolNeverExceedsItsCapacityAndCountsWhatItDropped) {
+  World world = world_of(R"({"type": "fire", "rate": 5000, "max_particles": 600})");
+  std::size_t most = 0;
+  for (int i = 0; i < 240; ++i) {
+    world.step();
+    most = std::max(most, world.effects()[0].alive());
+    ASSERT_LE(world.effects()[0].alive(), 600u);
+  }
+  EXPECT_EQ(pool_of(world).capacity(), 600u);
+  EXPECT_EQ(most, 600u);
+  const Effect& fire = world.effects()[0];
+  EXPECT_GT(fire.overflowed(), 0u);
+  // Every spawn asked for was either made or counted as dropped.
+  EXPECT_NEAR(static_cast<double>(fire.spawned() + fire.overflowed()), 5000.0 * world.time(), 1.0);
+}
+
+TEST(EffectPresets, EveryPresetHashesTheSameAtOneTwoAndFourThreads) {
+  const char* presets[] = {
+      R"({"type": "smoke", "rate": 3000})",
+      R"({"type": "fire", "rate": 5000})",
+      R"({"type": "snow", "position": [0, 2, 0], "rate": 3000})",
+      R"({"type": "fireworks", "rate": 20, "lifetime": [0.2, 0.4], "sparks": 300})",
+  };
+  for (const char* preset : presets) {
+    std::string hashes[3];
+    int k = 0;
+    for (int threads : {1, 2, 4}) {
+      World world = world_of(preset, threads);
+      run(world, 1.0);
+      ASSERT_GT(world.effects()[0].alive(), 2 * kChunk) << preset;  // several chunks, so threads share work
+      hashes[k++] = world.state_hash();
+    }
+    EXPECT_EQ(hashes[1], hashes[0]) << preset;
+    EXPECT_EQ(hashes[2], hashes[0]) << preset;
+  }
+}
+
+}  // namespace
+}  // namespace plume
