@@ -26,6 +26,7 @@
 #include "effects/render/shaders.hpp"
 #include "effects/render/view_transform.hpp"
 #include "emitters/rain_block.hpp"
+#include "effects/world/pool_view.hpp"
 
 namespace plume::bench {
 namespace {
@@ -60,7 +61,7 @@ ParticlePool w6_pool() {
 void w6_render(benchmark::State& state, BlendMode blend) {
   const ParticlePool pool = w6_pool();
   Renderer renderer(kWidth, kHeight);
-  const std::array<SpriteLayer, 1> layers = {SpriteLayer{&pool, blend}};
+  const std::array<ParticleView, 1> layers = {pool_view(pool, blend)};
   const RenderScene scene{w6_camera(), layers, {}};
   for (auto _ : state) arena().execute([&] { benchmark::DoNotOptimize(renderer.render(scene).rgb.data()); });
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kParticles));

@@ -11,12 +11,13 @@ add_library(plume_effects
   presets/smoke_preset.cpp
   presets/snow_preset.cpp
   scene/closest_match.cpp
-  scene/effect_description.cpp
+  scene/effect_spec.cpp
   scene/json_document.cpp
   scene/json_reader.cpp
   scene/parameter_values.cpp
   scene/physics_parsers.cpp
   scene/scene.cpp
+  scene/scene_data.cpp
   scene/tableau_file.cpp
   scene/text_file.cpp
   world/camera_view.cpp
@@ -25,6 +26,7 @@ add_library(plume_effects
   world/fault_policy.cpp
   world/particle_budget.cpp
   world/world.cpp
+  world/world_impl.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/showcase_scene.cpp)
 add_library(plume::effects ALIAS plume_effects)
 target_link_libraries(plume_effects PUBLIC plume::emitters nlohmann_json::nlohmann_json)
@@ -39,8 +41,7 @@ add_library(plume_render
   render/program_on_path.cpp
   render/renderer.cpp
   render/video_encoder.cpp
-  render/view_transform.cpp
-  render/world_render_scene.cpp)
+  render/view_transform.cpp)
 add_library(plume::render ALIAS plume_render)
 target_link_libraries(plume_render PUBLIC plume::effects PRIVATE plume_osmesa PNG::PNG)
 

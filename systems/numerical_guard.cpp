@@ -47,7 +47,7 @@ struct Rate {
 
 }  // namespace
 
-std::optional<ParticleFault> first_fault(const ParticlePool& pool, const GuardLimits& limits) {
+std::optional<FaultyParticle> first_fault(const ParticlePool& pool, const GuardLimits& limits) {
   constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
   std::atomic<std::size_t> first{kNone};
   parallel_blocks(pool.alive(), kStreamGrain, [&](std::size_t begin, std::size_t end) {
@@ -62,7 +62,7 @@ std::optional<ParticleFault> first_fault(const ParticlePool& pool, const GuardLi
   const std::size_t i = first.load();
   if (i == kNone) return std::nullopt;
   const auto at = [&](Attribute a) { return pool.column(a)[i]; };
-  return ParticleFault{i, pool.serial()[i], Vec3f(at(Attribute::px), at(Attribute::py), at(Attribute::pz)),
+  return FaultyParticle{i, pool.serial()[i], Vec3f(at(Attribute::px), at(Attribute::py), at(Attribute::pz)),
                        Vec3f(at(Attribute::vx), at(Attribute::vy), at(Attribute::vz))};
 }
 

@@ -24,7 +24,7 @@ struct GuardLimits {
   float max_speed = 1.0e5f;     // m/s, largest |vx|, |vy| or |vz|
 };
 
-struct ParticleFault {
+struct FaultyParticle {
   std::size_t index = 0;  // in the pool when found
   std::uint64_t serial = 0;
   Vec3f position{0.0f, 0.0f, 0.0f};
@@ -34,7 +34,7 @@ struct ParticleFault {
 
 // The lowest-index live particle whose position or velocity is not finite or beyond the
 // limits, if any.
-std::optional<ParticleFault> first_fault(const ParticlePool& pool, const GuardLimits& limits);
+std::optional<FaultyParticle> first_fault(const ParticlePool& pool, const GuardLimits& limits);
 
 // Removes every such particle (and compacts the pool); returns how many.
 std::size_t remove_faults(ParticlePool& pool, const GuardLimits& limits);

@@ -1,5 +1,7 @@
 #include "effects/cli/check_command.hpp"
 
+#include "effects/scene/float3_conversion.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -7,7 +9,7 @@
 #include "effects/presets/effect_builder.hpp"
 #include "effects/world/particle_budget.hpp"
 #include "effects/presets/preset_catalogue.hpp"
-#include "effects/scene/scene.hpp"
+#include "effects/scene/scene_data.hpp"
 
 namespace plume::cli {
 namespace {
@@ -31,18 +33,18 @@ std::string window(const EffectPlacement& p) {
 }  // namespace
 
 void check(const CheckOptions& options, std::FILE* out) {
-  const Scene scene = load_scene(options.scene);
+  const SceneData scene = load_scene_data(options.scene);
   const SceneContext context{scene.forces, scene.planes, scene.dt, scene.seed};
   std::fprintf(out, "scene      %s: valid\n", options.scene.c_str());
   std::fprintf(out, "steps      %llu of %.6g s (%.6g s), %s, seed %llu, %g fps\n",
                static_cast<unsigned long long>(scene.steps), scene.dt, static_cast<double>(scene.steps) * scene.dt,
                std::string(name(scene.integrator)).c_str(), static_cast<unsigned long long>(scene.seed), scene.fps);
   const Camera& c = scene.camera;
-  std::fprintf(out, "camera     eye %s, target %s, up %s, fov %g\n", vec(c.eye).c_str(), vec(c.target).c_str(),
-               vec(c.up).c_str(), c.fov_degrees);
+  std::fprintf(out, "camera     eye %s, target %s, up %s, fov %g\n", vec(to_vec3f(c.eye)).c_str(), vec(to_vec3f(c.target)).c_str(),
+               vec(to_vec3f(c.up)).c_str(), c.fov_degrees);
   std::fprintf(out, "shared     %zu forces, %zu planes\n", scene.forces.size(), scene.planes.size());
   std::fprintf(out, "effects    %zu\n", scene.effects.size());
-  for (const EffectDescription& description : scene.effects) {
+  for (const EffectSpec& description : scene.effects) {
     const Effect effect = build_effect(description, context);
     std::fprintf(out, "\n%s (%s)", effect.name().c_str(), effect.type().c_str());
     if (effect.type() == "cloth" || effect.type() == "jello") {

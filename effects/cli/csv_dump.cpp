@@ -30,23 +30,20 @@ void CsvDump::write_state(const World& world) {
   prefix += ',';
   append(prefix, world.time());
   prefix += ',';
-  for (const Effect& effect : world.effects()) {
-    for (const EffectLayer& layer : effect.layers()) {
-      if (layer.system) write_pool(prefix, layer_label(effect, layer), layer.system->pool());
-    }
-  }
+  for (const ParticleView& layer : world.particles()) write_layer(prefix, layer_label(world, layer), layer);
   flush();
 }
 
-std::string CsvDump::layer_label(const Effect& effect, const EffectLayer& layer) {
-  return effect.layers().size() == 1 ? effect.name() : effect.name() + "/" + layer.blueprint.name;
+std::string CsvDump::layer_label(const World& world, const ParticleView& layer) {
+  const std::optional<EffectStats> effect = world.stats(layer.effect);
+  const std::string name(layer.effect_name);
+  return effect && effect->layers == 1 ? name : name + "/" + std::string(layer.layer_name);
 }
 
-void CsvDump::write_pool(const std::string& prefix, const std::string& label, const ParticlePool& pool) {
-  const Attribute columns[6] = {Attribute::px, Attribute::py, Attribute::pz,
-                                Attribute::vx, Attribute::vy, Attribute::vz};
-  const std::uint64_t* serial = pool.serial();
-  order_.resize(pool.alive());
+void CsvDump::write_layer(const std::string& prefix, const std::string& label, const ParticleView& layer) {
+  const std::span<const float> columns[6] = {layer.x, layer.y, layer.z, layer.vx, layer.vy, layer.vz};
+  const std::span<const std::uint64_t> serial = layer.id;
+  order_.resize(layer.count);
   std::iota(order_.begin(), order_.end(), std::size_t{0});
   std::sort(order_.begin(), order_.end(), [serial](std::size_t a, std::size_t b) { return serial[a] < serial[b]; });
   for (std::size_t i : order_) {
@@ -54,9 +51,9 @@ void CsvDump::write_pool(const std::string& prefix, const std::string& label, co
     buffer_ += label;
     buffer_ += ',';
     append(buffer_, serial[i]);
-    for (Attribute a : columns) {
+    for (const std::span<const float> column : columns) {
       buffer_ += ',';
-      append(buffer_, pool.column(a)[i]);
+      append(buffer_, column[i]);
     }
     buffer_ += '\n';
     if (buffer_.size() >= kFlushBytes) flush();

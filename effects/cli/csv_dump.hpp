@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 
 namespace plume::cli {
 
@@ -23,8 +23,8 @@ class CsvDump {
   void write_state(const World& world);
 
  private:
-  static std::string layer_label(const Effect& effect, const EffectLayer& layer);
-  void write_pool(const std::string& prefix, const std::string& label, const ParticlePool& pool);
+  static std::string layer_label(const World& world, const ParticleView& layer);
+  void write_layer(const std::string& prefix, const std::string& label, const ParticleView& layer);
   void flush();
 
   std::FILE* stream_;

@@ -25,10 +25,10 @@
 #include "effects/render/png_file.hpp"
 #include "effects/render/renderer.hpp"
 #include "effects/render/video_encoder.hpp"
-#include "effects/render/world_render_scene.hpp"
-#include "effects/scene/scene.hpp"
+#include "effects/render/render_scene.hpp"
+#include "effects/scene/scene_data.hpp"
 #include "effects/scene/showcase_scene.hpp"
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 
 namespace plume::cli {
 namespace {
@@ -46,7 +46,7 @@ constexpr double kFrameTolerance = 1e-9;
 // any work, and before the count is converted, since a double may exceed every integer.
 std::uint64_t frame_count(const RenderOptions& options, const Scene& scene, double fps) {
   if (options.frames) return *options.frames;
-  const double seconds = options.duration ? *options.duration : static_cast<double>(scene.steps) * scene.dt;
+  const double seconds = options.duration ? *options.duration : static_cast<double>(scene.steps()) * scene.dt();
   const double frames = std::ceil(seconds * fps - kFrameTolerance);
   if (!(frames <= static_cast<double>(kMaxRenderFrames))) {
     char length[96];
@@ -101,12 +101,6 @@ struct Totals {
   std::size_t last_particles = 0;
 };
 
-std::size_t live_particles(const World& world) {
-  std::size_t n = 0;
-  for (const Effect& effect : world.effects()) n += effect.alive();
-  return n;
-}
-
 void print_summary(std::FILE* out, const RenderOptions& options, const FrameNames& names, std::uint64_t frames,
                    double fps, const Totals& totals, double wall, int threads) {
   const auto per_frame = [frames](double seconds) { return 1e3 * seconds / static_cast<double>(frames); };
@@ -130,10 +124,10 @@ void print_summary(std::FILE* out, const RenderOptions& options, const FrameName
 
 void render(const RenderOptions& options, std::FILE* out) {
   Scene scene = options.scene ? load_scene(*options.scene) : showcase_scene();
-  if (options.seed) scene.seed = *options.seed;
-  const double fps = options.fps.value_or(scene.fps);
+  if (options.seed) scene.set_seed(*options.seed);
+  const double fps = options.fps.value_or(scene.fps());
   const std::uint64_t frames = frame_count(options, scene, fps);
-  const int threads = options.threads.value_or(scene.threads);
+  const int threads = options.threads.value_or(scene.threads());
 
   // Every output is checked before any work, so a refusal costs nothing and writes nothing.
   const FrameNames names(options.out, frames);
@@ -164,12 +158,10 @@ void render(const RenderOptions& options, std::FILE* out) {
 
   // A frame is 1/fps of scene time, however many steps that is.
   const double frame_dt = 1.0 / fps;
-  const auto steps_per_frame = static_cast<int>(std::min(1e6, std::ceil(frame_dt / scene.dt))) + 1;
+  const auto steps_per_frame = static_cast<int>(std::min(1e6, std::ceil(frame_dt / scene.dt()))) + 1;
   World world(std::move(scene), {.threads = threads, .max_steps_per_advance = steps_per_frame});
 
   RenderProgress progress(out, frames, isatty(fileno(out)) != 0);
-  std::vector<SpriteLayer> layers;
-  std::vector<Plane> grounds;
   Totals totals;
   const auto start = Clock::now();
   std::size_t faults_seen = 0;
@@ -178,12 +170,12 @@ void render(const RenderOptions& options, std::FILE* out) {
     world.advance(frame_dt);
     stop_on_fault(world, faults_seen);
     totals.simulate += seconds_since(t);
-    totals.last_particles = live_particles(world);
+    totals.last_particles = world.alive();
     totals.peak_particles = std::max(totals.peak_particles, totals.last_particles);
 
     t = Clock::now();
     const Image* image = nullptr;
-    arena.execute([&] { image = &renderer.render(world_render_scene(world, layers, grounds)); });
+    arena.execute([&] { image = &renderer.render(render_scene_of(world)); });
     totals.draw += seconds_since(t);
 
     t = Clock::now();

@@ -14,8 +14,7 @@
 #include "effects/cli/report_format.hpp"
 #include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/stability_report.hpp"
-#include "effects/scene/scene.hpp"
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 
 namespace plume::cli {
 namespace {
@@ -28,19 +27,19 @@ double per_step_ms(double seconds, std::size_t steps) {
 void print_summary(std::FILE* out, const SimulateOptions& options, const World& world, double wall_seconds) {
   std::size_t particles = 0;
   std::string listing;
-  for (const Effect& effect : world.effects()) {
-    const std::size_t n = effect.alive();
-    particles += n;
-    listing += (listing.empty() ? " (" : ", ") + effect.name() + ": " + std::to_string(n);
+  for (std::size_t slot = 0; slot < world.slot_count(); ++slot) {
+    const EffectStats effect = world.slot_stats(slot);
+    particles += effect.alive;
+    listing += (listing.empty() ? " (" : ", ") + std::string(effect.name) + ": " + std::to_string(effect.alive);
   }
   if (!listing.empty()) listing += ")";
   std::fprintf(out, "scene      %s\n", options.scene.c_str());
-  std::fprintf(out, "effects    %zu%s\n", world.effects().size(), listing.c_str());
+  std::fprintf(out, "effects    %zu%s\n", world.slot_count(), listing.c_str());
   std::fprintf(out, "particles  %zu\n", particles);
   std::fprintf(out, "steps      %zu of %.6g s, %s\n", world.steps_taken(), world.dt(),
-               std::string(name(world.integrator())).c_str());
+               std::string(world.integrator()).c_str());
   std::fprintf(out, "simulated  %.6g s\n", world.time());
-  std::fprintf(out, "wall       %.3f s on %d threads", wall_seconds, world.arena().max_concurrency());
+  std::fprintf(out, "wall       %.3f s on %d threads", wall_seconds, world.threads());
   if (wall_seconds > 0.0) std::fprintf(out, ", %.0f steps/s", static_cast<double>(world.steps_taken()) / wall_seconds);
   std::fprintf(out, "\n");
   if (!world.faults().empty()) {
@@ -49,17 +48,18 @@ void print_summary(std::FILE* out, const SimulateOptions& options, const World& 
     std::fprintf(out, "guard      removed %zu particles in %zu steps; the first: %s\n", removed, world.faults().size(),
                  describe(world.faults().front()).c_str());
   }
-  if (world.effects().empty()) return;
+  if (world.slot_count() == 0) return;
 
   const std::size_t steps = world.steps_taken();
   std::fprintf(out, "\n%-16s %-10s %9s %9s %9s %10s %8s %8s %9s %8s %8s %8s\n", "effect", "type", "live", "peak",
                "dropped", "memory", "emit", "forces", "integrate", "collide", "age", "compact");
-  for (const Effect& effect : world.effects()) {
-    const StepTimings t = effect.timings();
-    std::fprintf(out, "%-16s %-10s %9zu %9zu %9llu %10s %8.3f %8.3f %9.3f %8.3f %8.3f %8.3f\n", effect.name().c_str(),
-                 effect.type().c_str(), effect.alive(), effect.peak_alive(),
-                 static_cast<unsigned long long>(effect.overflowed()), megabytes(effect.bytes()).c_str(),
-                 per_step_ms(effect.emit_seconds(), steps), per_step_ms(t.forces, steps),
+  for (std::size_t slot = 0; slot < world.slot_count(); ++slot) {
+    const EffectStats effect = world.slot_stats(slot);
+    const PhaseTimings& t = effect.timings;
+    std::fprintf(out, "%-16s %-10s %9zu %9zu %9llu %10s %8.3f %8.3f %9.3f %8.3f %8.3f %8.3f\n",
+                 std::string(effect.name).c_str(), std::string(effect.type).c_str(), effect.alive, effect.peak_alive,
+                 static_cast<unsigned long long>(effect.overflowed), megabytes(effect.bytes).c_str(),
+                 per_step_ms(t.emit, steps), per_step_ms(t.forces, steps),
                  per_step_ms(t.integrate, steps), per_step_ms(t.collide, steps), per_step_ms(t.age, steps),
                  per_step_ms(t.compact, steps));
   }
@@ -72,12 +72,12 @@ void print_summary(std::FILE* out, const SimulateOptions& options, const World& 
 
 void simulate(const SimulateOptions& options, std::FILE* out) {
   Scene scene = load_scene(options.scene);
-  const std::uint64_t steps = options.steps.value_or(scene.steps);
-  if (options.dt) scene.dt = *options.dt;
-  if (options.integrator) scene.integrator = *options.integrator;
+  const std::uint64_t steps = options.steps.value_or(scene.steps());
+  if (options.dt) scene.set_dt(*options.dt);
+  if (options.integrator) scene.set_integrator(name(*options.integrator));
   // Phases are timed only for the summary: their clock reads cost a little.
   const bool summary = !options.hash && !options.dump;
-  const WorldOptions world_options{.threads = options.threads.value_or(scene.threads), .measure_phases = summary};
+  const WorldOptions world_options{.threads = options.threads.value_or(scene.threads()), .measure_phases = summary};
 
   // Opened before the world is built, so a bad output path fails before any work.
   std::optional<AtomicOutputFile> dump_file;

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <stdexcept>
 
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 
 namespace plume::cli {
 

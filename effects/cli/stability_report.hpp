@@ -13,7 +13,7 @@
 #include <optional>
 #include <vector>
 
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 
 namespace plume::cli {
 

@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
       for (const plume::ParticleView& view : demo.world().particles()) drawn += view.count;
     }
     std::printf("frames        %zu at 60 Hz after %zu warm-up frames, %d threads\n", options.frames,
-                demo.frames() - options.frames, demo.world().arena().max_concurrency());
+                demo.frames() - options.frames, demo.world().threads());
     std::printf("live          %zu particles in %zu views\n", demo.world().alive(), demo.world().particles().size());
     std::printf("events        %zu read, %.1f particles drawn a frame\n", events,
                 static_cast<double>(drawn) / static_cast<double>(options.frames));

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "effects/scene/scene.hpp"
+#include <plume/world.hpp>
 
 namespace plume {
 namespace {
@@ -22,19 +22,14 @@ constexpr std::size_t kShowEvery = 30;  // frames between fireworks launches
 // A plume of ~15,000 particles: 3000 a second living 4-6 s.
 EffectDescription smoke_plume() {
   EffectDescription smoke = describe_effect("smoke", "plume");
-  auto& p = std::get<EmitterEffect>(smoke.kind).parameters;
-  p.rate = 3000.0;
-  p.max_particles = 20000;
+  smoke.set("rate", 3000).set("max_particles", 20000);
   return smoke;
 }
 
 // Each launch: 3 rockets in half a second, 2000 sparks each; ~7 shows overlap, ~40,000 sparks.
 EffectDescription fireworks_show() {
   EffectDescription show = describe_effect("fireworks", "show");
-  auto& p = std::get<FireworksEffect>(show.kind).parameters;
-  p.rate = 6.0;
-  p.sparks = 2000;
-  p.max_particles = 20000;
+  show.set("rate", 6).set("sparks", 2000).set("max_particles", 20000);
   return show;
 }
 
@@ -53,24 +48,24 @@ GameLoopDemo::GameLoopDemo(int threads, tbb::task_arena* arena)
     : world_(parse_scene(kScene, "game_loop_demo"), demo_options(threads, arena)) {
   world_.prepare(smoke_plume());
   world_.prepare(fireworks_show());
-  smoke_ = world_.trigger("plume", Vec3f(kOrbit, 0.0f, 0.0f));
+  smoke_ = world_.trigger("plume", {kOrbit, 0.0f, 0.0f});
 }
 
 void GameLoopDemo::frame() {
   const auto t = static_cast<float>(static_cast<double>(frames_) * kFrameSeconds);
   Camera camera;
   const float view = 0.1f * t;
-  camera.eye = Vec3f(30.0f * std::sin(view), 6.0f, 30.0f * std::cos(view));
-  camera.target = Vec3f(0.0f, 4.0f, 0.0f);
+  camera.eye = {30.0f * std::sin(view), 6.0f, 30.0f * std::cos(view)};
+  camera.target = {0.0f, 4.0f, 0.0f};
   world_.set_view(camera, 16.0f / 9.0f);
 
   const float a = kOrbitSpeed * t;
-  world_.move(smoke_, kOrbit * Vec3f(std::cos(a), 0.0f, std::sin(a)),
-              kOrbit * kOrbitSpeed * Vec3f(-std::sin(a), 0.0f, std::cos(a)));
+  world_.move(smoke_, {kOrbit * std::cos(a), 0.0f, kOrbit * std::sin(a)},
+              {-kOrbit * kOrbitSpeed * std::sin(a), 0.0f, kOrbit * kOrbitSpeed * std::cos(a)});
   if (frames_ % kShowEvery == 0) {
     // Launch sites walk round a 20 m circle by the golden angle, never twice the same.
     const float site = static_cast<float>(frames_ / kShowEvery) * 2.39996323f;
-    world_.trigger("show", Vec3f(20.0f * std::cos(site), 0.0f, 20.0f * std::sin(site)), {.duration = 0.5});
+    world_.trigger("show", {20.0f * std::cos(site), 0.0f, 20.0f * std::sin(site)}, {.duration = 0.5});
   }
   world_.advance(kFrameSeconds);
   ++frames_;

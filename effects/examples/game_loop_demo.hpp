@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <span>
 
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 
 namespace plume {
 

@@ -24,12 +24,12 @@ std::uint64_t trigger_seed(std::uint64_t scene_seed, std::string_view name, std:
   return random_bits(scene_seed, name_key(name), 2 + n);
 }
 
-Effect build_effect(const EffectDescription& d, const SceneContext& scene) {
+Effect build_effect(const EffectSpec& d, const SceneContext& scene) {
   const std::uint64_t seed = random_bits(scene.seed, name_key(d.name), 0);
   const BlueprintContext context{scene.forces, scene.planes, scene.dt,
                                  static_cast<std::uint32_t>(random_bits(scene.seed, name_key(d.name), 1))};
   struct Builder {
-    const EffectDescription& d;
+    const EffectSpec& d;
     const SceneContext& scene;
     const BlueprintContext& context;
     std::uint64_t seed;

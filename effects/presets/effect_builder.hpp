@@ -8,7 +8,7 @@
 #include "core/forces/force_field.hpp"
 #include "core/plane_collider.hpp"
 #include "effects/world/effect.hpp"
-#include "effects/scene/effect_description.hpp"
+#include "effects/scene/effect_spec.hpp"
 
 namespace plume {
 
@@ -21,7 +21,7 @@ struct SceneContext {
 
 // The effect's random numbers are keyed by the scene's seed and the effect's name, so an
 // effect draws the same particles whatever other effects the scene lists.
-Effect build_effect(const EffectDescription& description, const SceneContext& scene);
+Effect build_effect(const EffectSpec& description, const SceneContext& scene);
 
 // The random stream of the n-th trigger (from 0) of the effect `name`: keyed like
 // build_effect's, so a triggered instance draws the same particles whatever else runs.

@@ -41,7 +41,7 @@ std::vector<PresetEntry> preset_catalogue() {
   };
 }
 
-std::vector<ParameterValue> parameter_values(const EffectDescription& effect) {
+std::vector<ParameterValue> parameter_values(const EffectSpec& effect) {
   return std::visit(Values{}, effect.kind);
 }
 

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "effects/scene/effect_description.hpp"
+#include "effects/scene/effect_spec.hpp"
 
 namespace plume {
 
@@ -25,6 +25,6 @@ struct PresetEntry {
 std::vector<PresetEntry> preset_catalogue();
 
 // The parameters of a preset effect as the scene left them; empty for "particles".
-std::vector<ParameterValue> parameter_values(const EffectDescription& effect);
+std::vector<ParameterValue> parameter_values(const EffectSpec& effect);
 
 }  // namespace plume

@@ -1,28 +1,24 @@
 #pragma once
-// What one frame draws, as read-only views: the camera, every pool with its blend mode and
-// its springs, and the planes to draw faintly as ground.
+// What one frame draws, as the public read-only views: the camera, every layer of live
+// particles with its blend mode and its springs (drawn as lines between their particles, so
+// a cloth or a jello reads as a surface or a body and not a cloud of points), and the planes
+// to draw faintly as ground.
 #include <span>
 
-#include "core/forces/spring_set.hpp"
-#include "core/particle_pool.hpp"
-#include "core/plane_collider.hpp"
-#include "plume/blend_mode.hpp"
-#include "plume/camera.hpp"
+#include <plume/camera.hpp>
+#include <plume/particle_view.hpp>
+#include <plume/plane_view.hpp>
+#include <plume/world.hpp>
 
 namespace plume {
 
-struct SpriteLayer {
-  const ParticlePool* pool = nullptr;
-  BlendMode blend = BlendMode::alpha;
-  // Drawn as lines between their particles where not null or empty, so a cloth or a jello
-  // reads as a surface or a body and not a cloud of points.
-  const SpringSet* springs = nullptr;
-};
-
 struct RenderScene {
   Camera camera;
-  std::span<const SpriteLayer> layers;
-  std::span<const Plane> grounds;
+  std::span<const ParticleView> layers;
+  std::span<const PlaneView> grounds;
 };
+
+// A World's frame after its last step, seen by the scene's camera.
+inline RenderScene render_scene_of(const World& world) { return {world.camera(), world.particles(), world.planes()}; }
 
 }  // namespace plume

@@ -12,8 +12,10 @@
 #include <string>
 
 #include "effects/render/depth_sort.hpp"
+#include "effects/scene/float3_conversion.hpp"
 #include "effects/render/shaders.hpp"
 #include "effects/render/view_transform.hpp"
+#include "core/plane_collider.hpp"
 
 namespace plume {
 namespace {
@@ -25,9 +27,13 @@ constexpr std::size_t kGrain = 16384;
 // Springs' line vertices carry the first seven: position and colour.
 constexpr GLuint kLineFloats = 7;
 
-constexpr std::array<Attribute, 8> kColumns = {Attribute::px,   Attribute::py,    Attribute::pz,
-                                               Attribute::red,  Attribute::green, Attribute::blue,
-                                               Attribute::alpha, Attribute::size};
+// The attributes in shader order (shaders::kParticleAttributes): position, colour, size;
+// null where the layer has no such column, so the style's default stands in.
+std::array<const float*, 8> columns_of(const ParticleView& layer) {
+  const auto column = [](std::span<const float> c) { return c.empty() ? nullptr : c.data(); };
+  return {column(layer.x),    column(layer.y),     column(layer.z),     column(layer.red),
+          column(layer.green), column(layer.blue), column(layer.alpha), column(layer.size)};
+}
 
 std::string with_attributes(std::string_view body) {
   std::string source(shaders::kParticleAttributes);
@@ -54,7 +60,8 @@ struct GroundPatch {
   float extent;
 };
 
-GroundPatch ground_patch(const Plane& plane, const ViewTransform& view, const Vec3f& target) {
+GroundPatch ground_patch(const PlaneView& ground, const ViewTransform& view, const Vec3f& target) {
+  const Plane plane{to_vec3f(ground.point), to_vec3f(ground.normal)};
   const Vec3f n = plane.normal;
   const Vec3f foot = view.eye - n * (view.eye - plane.point).dot(n);
   const Vec3f centre = target - n * (target - plane.point).dot(n);
@@ -170,9 +177,7 @@ const Image& Renderer::render(const RenderScene& scene) {
 void Renderer::sort_alpha(const RenderScene& scene, const ViewTransform& view) {
   sorted_ = 0;
   additive_ = 0;
-  for (const SpriteLayer& layer : scene.layers) {
-    (layer.blend == BlendMode::alpha ? sorted_ : additive_) += layer.pool->alive();
-  }
+  for (const ParticleView& layer : scene.layers) (layer.blend == BlendMode::alpha ? sorted_ : additive_) += layer.count;
   if (sorted_ == 0) return;
   if (keys_.size() < sorted_) {
     keys_.resize(sorted_);
@@ -182,16 +187,15 @@ void Renderer::sort_alpha(const RenderScene& scene, const ViewTransform& view) {
   // Keys: depth along the line of sight, back to front, over the alpha layers' particles
   // numbered one after another.
   std::size_t first = 0;
-  for (const SpriteLayer& layer : scene.layers) {
+  for (const ParticleView& layer : scene.layers) {
     if (layer.blend != BlendMode::alpha) continue;
-    const ParticlePool& pool = *layer.pool;
-    const float* x = pool.column(Attribute::px);
-    const float* y = pool.column(Attribute::py);
-    const float* z = pool.column(Attribute::pz);
+    const float* x = layer.x.data();
+    const float* y = layer.y.data();
+    const float* z = layer.z.data();
     std::uint64_t* keys = keys_.data() + first;
     const std::uint64_t base = first;
     const Vec3f eye = view.eye, forward = view.forward;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pool.alive(), kGrain),
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, layer.count, kGrain),
                       [=](const tbb::blocked_range<std::size_t>& r) {
                         for (std::size_t i = r.begin(); i != r.end(); ++i) {
                           const float depth = (x[i] - eye.x()) * forward.x() + (y[i] - eye.y()) * forward.y() +
@@ -199,7 +203,7 @@ void Renderer::sort_alpha(const RenderScene& scene, const ViewTransform& view) {
                           keys[i] = (std::uint64_t{back_to_front(depth)} << 32) | (base + i);
                         }
                       });
-    first += pool.alive();
+    first += layer.count;
   }
   depth_sort_.sort(std::span<std::uint64_t>(keys_.data(), sorted_));
 
@@ -207,14 +211,10 @@ void Renderer::sort_alpha(const RenderScene& scene, const ViewTransform& view) {
   std::vector<Source>& sources = sources_;
   sources.clear();
   first = 0;
-  for (const SpriteLayer& layer : scene.layers) {
+  for (const ParticleView& layer : scene.layers) {
     if (layer.blend != BlendMode::alpha) continue;
-    Source source{first, {}};
-    for (std::size_t c = 0; c < kAttributes; ++c) {
-      source.columns[c] = layer.pool->has(kColumns[c]) ? layer.pool->column(kColumns[c]) : nullptr;
-    }
-    sources.push_back(source);
-    first += layer.pool->alive();
+    sources.push_back(Source{first, columns_of(layer)});
+    first += layer.count;
   }
   std::array<float, kAttributes> defaults{};
   for (std::size_t c = 0; c < kAttributes; ++c) defaults[c] = default_value(style_, c);
@@ -252,14 +252,11 @@ void Renderer::upload(const RenderScene& scene) {
       glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(sorted_ * sizeof(float)), staging_[c].data());
     }
     std::size_t offset = sorted_;
-    for (const SpriteLayer& layer : scene.layers) {
-      const ParticlePool& pool = *layer.pool;
-      const std::size_t n = pool.alive();
+    for (const ParticleView& layer : scene.layers) {
+      const std::size_t n = layer.count;
       if (layer.blend != BlendMode::additive || n == 0) continue;
-      const float* data = nullptr;
-      if (pool.has(kColumns[c])) {
-        data = pool.column(kColumns[c]);
-      } else {
+      const float* data = columns_of(layer)[c];
+      if (data == nullptr) {
         if (fill_.size() < n) fill_.resize(n);
         std::fill_n(fill_.begin(), n, default_value(style_, c));
         data = fill_.data();
@@ -280,10 +277,10 @@ void Renderer::draw_grounds(const RenderScene& scene, const ViewTransform& view)
   glBindBuffer(GL_ARRAY_BUFFER, ground_vertices_);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_TRUE);
-  for (const Plane& plane : scene.grounds) {
+  for (const PlaneView& plane : scene.grounds) {
     // Planes are one-sided: seen from behind, the eye is inside the solid.
-    if ((view.eye - plane.point).dot(plane.normal) <= 0.0f) continue;
-    const GroundPatch patch = ground_patch(plane, view, scene.camera.target);
+    if ((view.eye - to_vec3f(plane.point)).dot(to_vec3f(plane.normal)) <= 0.0f) continue;
+    const GroundPatch patch = ground_patch(plane, view, to_vec3f(scene.camera.target));
     glUniform1f(ground_.uniform("extent"), patch.extent);
     glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof patch.vertices, patch.vertices.data());
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
@@ -292,15 +289,13 @@ void Renderer::draw_grounds(const RenderScene& scene, const ViewTransform& view)
 
 bool Renderer::draw_springs(const RenderScene& scene, const ViewTransform& view) {
   line_data_.clear();
-  for (const SpriteLayer& layer : scene.layers) {
-    if (layer.springs == nullptr) continue;
-    const ParticlePool& pool = *layer.pool;
-    const std::size_t n = pool.alive();
-    std::array<const float*, kLineFloats> columns{};
-    for (std::size_t c = 0; c < kLineFloats; ++c) columns[c] = pool.has(kColumns[c]) ? pool.column(kColumns[c]) : nullptr;
-    for (const DampedSpring& s : layer.springs->springs()) {
-      if (s.a >= n || s.b >= n) continue;
-      for (const std::uint32_t end : {s.a, s.b}) {
+  for (const ParticleView& layer : scene.layers) {
+    const std::size_t n = layer.count;
+    const std::array<const float*, kAttributes> columns = columns_of(layer);
+    for (std::size_t k = 0; k + 1 < layer.springs.size(); k += 2) {
+      const std::uint32_t a = layer.springs[k], b = layer.springs[k + 1];
+      if (a >= n || b >= n) continue;
+      for (const std::uint32_t end : {a, b}) {
         for (std::size_t c = 0; c < kLineFloats; ++c) {
           line_data_.push_back(columns[c] != nullptr ? columns[c][end] : default_value(style_, c));
         }

@@ -1,10 +1,12 @@
 #include "effects/scene/parameter_values.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "effects/scene/named_choice.hpp"
 #include "effects/world/particle_budget.hpp"
 
 namespace plume {
@@ -175,7 +177,13 @@ std::vector<Vec3f> palette(const JsonNode& node) {
   return out;
 }
 
-BlendMode blend_mode(const JsonNode& node) { return choose(node, "blend mode", kBlendModes); }
+BlendMode blend_mode(const JsonNode& node) {
+  static constexpr std::array<NamedChoice<BlendMode>, 2> kBlendModes = {{
+      {"additive", BlendMode::additive},
+      {"alpha", BlendMode::alpha},
+  }};
+  return choose(node, "blend mode", kBlendModes);
+}
 
 float spread_degrees(const JsonNode& node) {
   const float a = node.non_negative_real();

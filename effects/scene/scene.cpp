@@ -1,130 +1,132 @@
-#include "effects/scene/scene.hpp"
+// The public Scene and EffectDescription (include/plume/scene.hpp, effect_description.hpp):
+// values over the SceneData and EffectSpec that scene reading makes.
+#include <plume/scene.hpp>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstring>
-#include <map>
-#include <memory>
+#include <stdexcept>
 #include <string>
 
-#include "effects/scene/json_document.hpp"
-#include "effects/scene/json_reader.hpp"
-#include "effects/scene/named_choice.hpp"
-#include "effects/scene/physics_parsers.hpp"
-#include "plume/scene_error.hpp"
-#include "effects/scene/text_file.hpp"
-#include "plume/world_options.hpp"
+#include "effects/scene/scene_access.hpp"
 
 namespace plume {
 namespace {
 
-Integrator parse_integrator_name(const JsonNode& node) {
-  const std::string text = node.string();
-  const std::optional<Integrator> method = parse_integrator(text);
-  if (!method) node.fail("unknown integrator " + node.value().dump() + " (valid: " + integrator_names() + ")");
-  return *method;
+// Reads `entry` as the one effect of a scene, so that it gets every check a file's entry
+// gets; errors name the effect ("effect \"plume\": /effects/0/rate: ...").
+EffectSpec read_entry(const nlohmann::json& entry, std::string_view name) {
+  const std::string source = name.empty() ? std::string("describe_effect") : "effect \"" + std::string(name) + "\"";
+  return parse_scene_data(nlohmann::json{{"effects", {entry}}}.dump(), source).effects.front();
 }
 
-int parse_threads(const JsonNode& node) {
-  const std::uint64_t threads = node.unsigned_integer();
-  if (threads > static_cast<std::uint64_t>(kMaxThreads)) {
-    node.fail("expected at most " + std::to_string(kMaxThreads) + " threads, got " + node.describe());
+// A whole number is written as one, so that integer parameters ("max_particles") read it.
+nlohmann::json number(double value) {
+  constexpr double kExact = 9007199254740992.0;  // 2^53
+  if (std::isfinite(value) && value == std::floor(value) && std::abs(value) < kExact) {
+    return value < 0 ? nlohmann::json(static_cast<std::int64_t>(value)) : nlohmann::json(static_cast<std::uint64_t>(value));
   }
-  return static_cast<int>(threads);
-}
-
-// A duration a whisker over a whole number of steps (10 s of 1/240 s steps computes as
-// 2400.0000000000005) takes that many, not one more.
-constexpr double kStepRounding = 1e-9;
-constexpr double kMostSteps = 9007199254740992.0;  // 2^53: counts stay exact in a double
-
-float field_of_view(const JsonNode& node) {
-  const float fov = node.real();
-  if (!(fov > 0.0f && fov < 180.0f)) node.fail("expected a field of view in (0, 180) degrees, got " + node.describe());
-  return fov;
-}
-
-Camera parse_camera(const JsonNode& node) {
-  const JsonObject o = node.object({"eye", "target", "up", "fov"});
-  Camera c;
-  c.eye = o.get("eye", c.eye, &JsonNode::vec3);
-  c.target = o.get("target", c.target, &JsonNode::vec3);
-  c.up = o.get("up", c.up, &JsonNode::direction);
-  c.fov_degrees = o.get("fov", c.fov_degrees, field_of_view);
-  if (c.eye == c.target) node.fail("the camera's eye and target coincide: it looks nowhere");
-  return c;
-}
-
-constexpr std::array<NamedChoice<FaultAction>, 2> kFaultActions = {{{"stop", FaultAction::stop},
-                                                                     {"remove", FaultAction::remove}}};
-
-float guard_limit(const JsonNode& node) { return static_cast<float>(node.positive_number()); }
-
-FaultPolicy parse_guard(const JsonNode& node) {
-  const JsonObject o = node.object({"on_fault", "max_position", "max_speed"});
-  FaultPolicy guard;
-  if (const auto action = o.find("on_fault")) guard.on_fault = choose(*action, "fault action", kFaultActions);
-  guard.limits.max_position = o.get("max_position", guard.limits.max_position, guard_limit);
-  guard.limits.max_speed = o.get("max_speed", guard.limits.max_speed, guard_limit);
-  return guard;
-}
-
-std::vector<EffectDescription> parse_effects(const JsonNode& array) {
-  std::vector<EffectDescription> effects;
-  std::map<std::string, std::string, std::less<>> pointer_of_name;
-  for (const JsonNode& item : array.elements()) {
-    EffectDescription effect = parse_effect(item, effects.size());
-    const auto [it, fresh] = pointer_of_name.emplace(effect.name, item.pointer());
-    if (!fresh) item.fail("effect name \"" + effect.name + "\" is already taken by " + it->second);
-    effects.push_back(std::move(effect));
-  }
-  return effects;
+  return value;
 }
 
 }  // namespace
 
-Scene parse_scene(std::string_view text, std::string_view source_name) {
-  const std::string source(source_name);
-  const nlohmann::json document = parse_json_document(text, source);
-  const JsonObject o = JsonNode(document, "", source).object({"dt", "substeps", "fps", "steps", "duration",
-                                                              "integrator", "seed", "threads", "camera", "forces",
-                                                              "planes", "guard", "effects"});
-  Scene scene;
-  scene.fps = o.get("fps", scene.fps, &JsonNode::positive_number);
-  scene.dt = o.get("dt", scene.dt, &JsonNode::positive_number);
-  if (const auto substeps = o.find("substeps")) {
-    if (o.find("dt")) substeps->fail("give \"dt\" or \"substeps\", not both");
-    scene.dt = 1.0 / (scene.fps * static_cast<double>(substeps->positive_integer()));
+EffectDescription::EffectDescription(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+EffectDescription::EffectDescription(const EffectDescription& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+EffectDescription::EffectDescription(EffectDescription&& other) noexcept = default;
+EffectDescription& EffectDescription::operator=(const EffectDescription& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
+EffectDescription& EffectDescription::operator=(EffectDescription&& other) noexcept = default;
+EffectDescription::~EffectDescription() = default;
+
+std::string_view EffectDescription::name() const noexcept { return impl_->spec.name; }
+std::string_view EffectDescription::type() const noexcept { return impl_->spec.type; }
+
+EffectDescription& EffectDescription::set_json(std::string_view key, std::string_view json) {
+  nlohmann::json value;
+  try {
+    value = nlohmann::json::parse(json);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw SceneError("effect \"" + impl_->spec.name + "\": \"" + std::string(key) + "\": not JSON: " + e.what());
   }
-  scene.steps = o.get("steps", scene.steps, &JsonNode::unsigned_integer);
-  if (const auto duration = o.find("duration")) {
-    if (o.find("steps")) duration->fail("give \"steps\" or \"duration\", not both");
-    const double steps = std::ceil(duration->non_negative_number() / scene.dt - kStepRounding);
-    if (!(steps < kMostSteps)) {
-      duration->fail("expected a duration of fewer than 2^53 steps, got " + duration->describe() + " s");
-    }
-    scene.steps = static_cast<std::uint64_t>(std::max(steps, 0.0));
-  }
-  scene.integrator = o.get("integrator", scene.integrator, parse_integrator_name);
-  scene.seed = o.get("seed", scene.seed, &JsonNode::unsigned_integer);
-  scene.threads = o.get("threads", scene.threads, parse_threads);
-  if (const auto camera = o.find("camera")) scene.camera = parse_camera(*camera);
-  if (const auto forces = o.find("forces")) scene.forces = parse_forces(*forces);
-  if (const auto planes = o.find("planes")) scene.planes = parse_planes(*planes);
-  if (const auto guard = o.find("guard")) scene.guard = parse_guard(*guard);
-  if (const auto effects = o.find("effects")) scene.effects = parse_effects(*effects);
-  return scene;
+  nlohmann::json entry = impl_->entry;
+  entry[std::string(key)] = std::move(value);
+  EffectSpec spec = read_entry(entry, impl_->spec.name);
+  impl_->entry = std::move(entry);
+  impl_->spec = std::move(spec);
+  return *this;
+}
+
+EffectDescription& EffectDescription::set(std::string_view key, double value) {
+  return set_json(key, number(value).dump());
+}
+
+EffectDescription& EffectDescription::set(std::string_view key, Float3 value) {
+  return set_json(key, nlohmann::json{value.x, value.y, value.z}.dump());
 }
 
 EffectDescription describe_effect(std::string_view type, std::string_view name) {
   nlohmann::json entry{{"type", type}};
   if (!name.empty()) entry["name"] = name;
-  return parse_scene(nlohmann::json{{"effects", {entry}}}.dump(), "describe_effect").effects.front();
+  EffectSpec spec = read_entry(entry, {});
+  entry["name"] = spec.name;
+  return SceneAccess::description(std::move(entry), std::move(spec));
 }
 
-Scene load_scene(const std::filesystem::path& path) {
-  return parse_scene(read_text_file(path, "scene"), path.string());
+Scene SceneAccess::scene(SceneData data) {
+  Scene scene;
+  *scene.data_ = std::move(data);
+  return scene;
 }
+
+Scene::Scene() : data_(std::make_unique<SceneData>()) {}
+Scene::Scene(const Scene& other) : data_(std::make_unique<SceneData>(*other.data_)) {}
+Scene::Scene(Scene&& other) noexcept = default;
+Scene& Scene::operator=(const Scene& other) {
+  if (this != &other) data_ = std::make_unique<SceneData>(*other.data_);
+  return *this;
+}
+Scene& Scene::operator=(Scene&& other) noexcept = default;
+Scene::~Scene() = default;
+
+double Scene::dt() const noexcept { return data_->dt; }
+double Scene::fps() const noexcept { return data_->fps; }
+std::uint64_t Scene::seed() const noexcept { return data_->seed; }
+std::uint64_t Scene::steps() const noexcept { return data_->steps; }
+int Scene::threads() const noexcept { return data_->threads; }
+std::string_view Scene::integrator() const noexcept { return name(data_->integrator); }
+const Camera& Scene::camera() const noexcept { return data_->camera; }
+std::size_t Scene::effect_count() const noexcept { return data_->effects.size(); }
+std::string_view Scene::effect_name(std::size_t i) const { return data_->effects.at(i).name; }
+std::string_view Scene::effect_type(std::size_t i) const { return data_->effects.at(i).type; }
+
+void Scene::set_dt(double dt) {
+  if (!(std::isfinite(dt) && dt > 0.0)) {
+    throw std::invalid_argument("Scene::set_dt needs a positive number of seconds, got " + std::to_string(dt));
+  }
+  data_->dt = dt;
+}
+
+void Scene::set_seed(std::uint64_t seed) noexcept { data_->seed = seed; }
+
+void Scene::set_integrator(std::string_view name) {
+  const std::optional<Integrator> method = parse_integrator(name);
+  if (!method) throw SceneError("unknown integrator \"" + std::string(name) + "\" (valid: " + integrator_names() + ")");
+  data_->integrator = *method;
+}
+
+void Scene::add_effect(EffectDescription effect) {
+  const EffectSpec& spec = SceneAccess::spec(effect);
+  for (const EffectSpec& other : data_->effects) {
+    if (other.name == spec.name) throw SceneError("the scene has an effect named \"" + spec.name + "\" already");
+  }
+  data_->effects.push_back(spec);
+}
+
+Scene parse_scene(std::string_view text, std::string_view source_name) {
+  return SceneAccess::scene(parse_scene_data(text, source_name));
+}
+
+Scene load_scene(const std::filesystem::path& path) { return SceneAccess::scene(load_scene_data(path)); }
 
 }  // namespace plume

@@ -3,7 +3,7 @@
 // embedded in the program when it is built, so the program needs no files beside it.
 #include <string_view>
 
-#include "effects/scene/scene.hpp"
+#include <plume/scene.hpp>
 
 namespace plume {
 

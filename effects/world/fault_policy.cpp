@@ -1,17 +1,23 @@
 #include "effects/world/fault_policy.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace plume {
+namespace {
+
+bool finite(const Float3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+}  // namespace
 
 std::string describe(const NumericalFault& f) {
   const ParticleFault& p = f.particle;
   char state[256];
-  std::snprintf(state, sizeof state, "at (%g, %g, %g) m moving (%g, %g, %g) m/s", p.position.x(), p.position.y(),
-                p.position.z(), p.velocity.x(), p.velocity.y(), p.velocity.z());
+  std::snprintf(state, sizeof state, "at (%g, %g, %g) m moving (%g, %g, %g) m/s", p.position.x, p.position.y,
+                p.position.z, p.velocity.x, p.velocity.y, p.velocity.z);
   char when[96];
   std::snprintf(when, sizeof when, " at step %llu (t = %g s): ", static_cast<unsigned long long>(f.step), f.time);
-  const std::string what = p.finite() ? "ran away" : "is not a finite number";
+  const std::string what = finite(p.position) && finite(p.velocity) ? "ran away" : "is not a finite number";
   const std::string outcome = f.action == FaultAction::stop
                                   ? "; the effect was stopped"
                                   : "; " + std::to_string(f.removed) + " such particles were removed";

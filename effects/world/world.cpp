@@ -1,441 +1,63 @@
-#include "effects/world/world.hpp"
+// The public World (include/plume/world.hpp): every call passes to the WorldImpl behind it,
+// converting the public Float3 and description types on the way.
+#include <plume/world.hpp>
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <stdexcept>
+#include <tbb/task_arena.h>
 
-#include "core/pool_hash.hpp"
-#include "effects/world/camera_view.hpp"
-#include "effects/presets/effect_builder.hpp"
-#include "plume/scene_error.hpp"
-#include "systems/numerical_guard.hpp"
+#include "effects/scene/float3_conversion.hpp"
+#include "effects/scene/scene_access.hpp"
+#include "effects/world/world_impl.hpp"
 
 namespace plume {
-namespace {
-
-void check_threads(const WorldOptions& options) {
-  if (options.threads < 0 || options.threads > kMaxThreads) {
-    throw std::invalid_argument("World threads must be in [0, " + std::to_string(kMaxThreads) + "], got " +
-                                std::to_string(options.threads));
-  }
-  if (options.arena != nullptr && options.threads != 0) {
-    throw std::invalid_argument("World takes threads or the host's arena, not both");
-  }
-}
-
-double checked_dt(double dt) {
-  if (!(std::isfinite(dt) && dt > 0.0)) {
-    throw std::invalid_argument("World dt must be a positive number of seconds, got " + std::to_string(dt));
-  }
-  return dt;
-}
-
-void check_rules(const EffectRules& rules) {
-  const std::string where = "World rules for \"" + rules.effect + "\": ";
-  if (!(std::isfinite(rules.radius) && rules.radius >= 0.0f)) {
-    throw std::invalid_argument(where + "radius must be a finite number >= 0, got " + std::to_string(rules.radius));
-  }
-  if (!(rules.max_distance > 0.0f)) {
-    throw std::invalid_argument(where + "max_distance must be > 0, got " + std::to_string(rules.max_distance));
-  }
-  if (rules.max_instances < 1 || rules.max_instances > kMaxInstances) {
-    throw std::invalid_argument(where + "max_instances must be in [1, " + std::to_string(kMaxInstances) +
-                                "], got " + std::to_string(rules.max_instances));
-  }
-}
-
-WorldOptions checked(WorldOptions options) {
-  check_threads(options);
-  if (options.max_steps_per_advance < 1) {
-    throw std::invalid_argument("World max_steps_per_advance must be at least 1, got " +
-                                std::to_string(options.max_steps_per_advance));
-  }
-  if (options.culled_step_ratio < 2) {
-    throw std::invalid_argument("World culled_step_ratio must be at least 2, got " +
-                                std::to_string(options.culled_step_ratio));
-  }
-  if (options.max_events < 1) throw std::invalid_argument("World max_events must be at least 1");
-  for (const EffectRules& rules : options.rules) check_rules(rules);
-  return options;
-}
-
-bool finite(Vec3f v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
-
-// Builds its message only on failure: a trigger mid-game allocates nothing.
-void check_trigger(std::string_view effect, Vec3f position, const TriggerOverrides& overrides) {
-  const auto fail = [&](const std::string& what) {
-    throw std::invalid_argument("trigger \"" + std::string(effect) + "\": " + what);
-  };
-  if (!finite(position)) fail("the position must be finite");
-  if (!finite(overrides.velocity)) fail("the velocity must be finite");
-  if (overrides.duration && !(*overrides.duration > 0.0)) {
-    fail("the duration must be > 0 s, got " + std::to_string(*overrides.duration));
-  }
-  if (!(std::isfinite(overrides.rate_scale) && overrides.rate_scale >= 0.0)) {
-    fail("rate_scale must be a finite number >= 0, got " + std::to_string(overrides.rate_scale));
-  }
-}
-
-std::span<const float> live_column(const ParticlePool& pool, Attribute a) {
-  return pool.has(a) ? pool.live(a) : std::span<const float>{};
-}
-
-// A frame that is a whole number of steps computes as a whisker less (1/60 over 1/240 is
-// 3.9999999999999996); owing that whisker would put each frame's last step off a frame.
-constexpr double kStepTolerance = 1e-9;
-
-}  // namespace
 
 World::World(Scene scene, WorldOptions options)
-    : dt_(checked_dt(scene.dt)), fps_(scene.fps), integrator_(scene.integrator), camera_(scene.camera),
-      seed_(scene.seed), forces_(std::move(scene.forces)), planes_(std::move(scene.planes)),
-      scene_effects_(std::move(scene.effects)), options_(checked(std::move(options))), guard_(scene.guard) {
-  if (options_.arena != nullptr) {
-    arena_ = options_.arena;
-  } else {
-    // A prvalue: emplace takes its argument by reference, and task_arena::automatic is a
-    // static member without a definition to refer to.
-    const int concurrency = options_.threads == 0 ? int{tbb::task_arena::automatic} : options_.threads;
-    own_arena_.emplace(concurrency);
-    arena_ = &*own_arena_;
-  }
-  const SceneContext context{forces_, planes_, dt_, seed_};
-  effects_.reserve(scene_effects_.size());
-  for (const EffectDescription& description : scene_effects_) {
-    Slot slot{rules_for(description.name, description.type)};
-    effects_.push_back(build_effect(description, context));
-    if (slot.rules.max_particles != 0) effects_.back().cap_particles(slot.rules.max_particles);
-    effects_.back().measure_phases(options_.measure_phases);
-    slots_.push_back(std::move(slot));
-  }
-  events_.reserve(options_.max_events);
-  reserve_views();
-  update_views();
+    : impl_(std::make_unique<WorldImpl>(std::move(SceneAccess::data(scene)), std::move(options))) {}
+World::World(World&& other) noexcept = default;
+World& World::operator=(World&& other) noexcept = default;
+World::~World() = default;
+
+void World::step() { impl_->step(); }
+std::size_t World::advance(double frame_dt) { return impl_->advance(frame_dt); }
+
+EffectHandle World::trigger(std::string_view effect, Float3 position, const TriggerOverrides& overrides) {
+  return impl_->trigger(effect, to_vec3f(position), overrides);
 }
-
-// A view per layer at most, so that update_views() never allocates.
-void World::reserve_views() {
-  std::size_t layers = 0;
-  for (const Effect& e : effects_) layers += e.layers().size();
-  views_.reserve(layers);
+void World::prepare(std::string_view effect) { impl_->prepare(effect); }
+void World::prepare(const EffectDescription& description) { impl_->prepare(SceneAccess::spec(description)); }
+EffectHandle World::find(std::string_view name) const noexcept { return impl_->find(name); }
+bool World::valid(EffectHandle handle) const noexcept { return impl_->valid(handle); }
+bool World::stop(EffectHandle handle) noexcept { return impl_->stop(handle); }
+bool World::move(EffectHandle handle, Float3 position, Float3 velocity) {
+  return impl_->move(handle, to_vec3f(position), to_vec3f(velocity));
 }
+bool World::culled(EffectHandle handle) const noexcept { return impl_->culled(handle); }
 
-// Events the host has seen (those of the last step() or advance()) go; those recorded since,
-// by trigger() or stop(), stay for the host to read with this call's.
-void World::begin_events() noexcept {
-  events_.erase(events_.begin(), events_.begin() + static_cast<std::ptrdiff_t>(events_seen_));
-}
+std::optional<EffectStats> World::stats(EffectHandle handle) const noexcept { return impl_->stats(handle); }
+std::size_t World::slot_count() const noexcept { return impl_->effects().size(); }
+EffectStats World::slot_stats(std::size_t slot) const { return impl_->slot_stats(slot); }
+std::optional<EffectEnergy> World::energy(EffectHandle handle) const { return impl_->energy(handle); }
 
-EffectRules World::rules_for(std::string_view name, std::string_view type) const {
-  for (const EffectRules& rules : options_.rules) {
-    if (rules.effect == name) return rules;
-  }
-  for (const EffectRules& rules : options_.rules) {
-    if (rules.effect == type) return rules;
-  }
-  return default_rules(type);
-}
+void World::set_view(const Camera& camera, float aspect) { impl_->set_view(camera, aspect); }
 
-World::Template& World::template_for(std::string_view effect) {
-  for (Template& t : templates_) {
-    if (t.name == effect) return t;
-  }
-  // A scene effect by name, else a preset by type.
-  const auto scene_effect = std::find_if(scene_effects_.begin(), scene_effects_.end(),
-                                         [&](const EffectDescription& d) { return d.name == effect; });
-  if (scene_effect != scene_effects_.end()) return add_template(*scene_effect);
-  try {
-    return add_template(describe_effect(effect, effect));
-  } catch (const SceneError&) {
-    std::string names;
-    for (const EffectDescription& d : scene_effects_) names += "\"" + d.name + "\", ";
-    for (const Template& t : templates_) names += "\"" + t.name + "\", ";
-    throw std::invalid_argument("cannot trigger \"" + std::string(effect) + "\": no scene or prepared effect has that name (" +
-                                names + "none else) and it is not a preset (smoke, fire, snow, fireworks)");
-  }
-}
+std::span<const WorldEvent> World::events() const noexcept { return impl_->events(); }
+std::uint64_t World::events_dropped() const noexcept { return impl_->events_dropped(); }
+std::span<const NumericalFault> World::faults() const noexcept { return impl_->faults(); }
+std::span<const ParticleView> World::particles() const noexcept { return impl_->particles(); }
+std::span<const PlaneView> World::planes() const noexcept { return impl_->planes(); }
+double World::interpolation() const noexcept { return impl_->interpolation(); }
+std::size_t World::alive() const noexcept { return impl_->alive(); }
 
-// The template's instances go after every slot so far.
-World::Template& World::add_template(EffectDescription description) {
-  const EffectRules rules = rules_for(description.name, description.type);
-  const SceneContext context{forces_, planes_, dt_, seed_};
-  Template t{description.name, std::move(description), effects_.size(), rules.max_instances, 0};
-  effects_.reserve(effects_.size() + t.slots);
-  for (std::size_t i = 0; i < t.slots; ++i) {
-    Effect instance = build_effect(t.description, context);
-    if (rules.max_particles != 0) instance.cap_particles(rules.max_particles);
-    instance.make_reusable();
-    if (!instance.reusable()) {
-      throw std::invalid_argument("cannot trigger \"" + t.name + "\": a " + t.description.type +
-                                  " effect is a fixed set built with the scene, not an emitter");
-    }
-    instance.measure_phases(options_.measure_phases);
-    effects_.push_back(std::move(instance));
-    slots_.push_back(Slot{rules, 0, false, false});
-  }
-  templates_.push_back(std::move(t));
-  reserve_views();
-  update_views();  // the effects moved
-  return templates_.back();
-}
-
-void World::prepare(EffectDescription description) {
-  for (const Template& t : templates_) {
-    if (t.name == description.name) {
-      throw std::invalid_argument("World::prepare: an effect named \"" + t.name + "\" is prepared already");
-    }
-  }
-  add_template(std::move(description));
-}
-
-void World::prepare(std::string_view effect) { template_for(effect); }
-
-EffectHandle World::trigger(std::string_view effect, Vec3f position, const TriggerOverrides& overrides) {
-  check_trigger(effect, position, overrides);
-  Template& t = template_for(effect);
-  // The instance free longest ago: slots are taken round from the one after the last.
-  for (std::size_t k = 0; k < t.slots; ++k) {
-    const std::size_t s = t.first_slot + (t.triggered + k) % t.slots;
-    if (slots_[s].in_use) continue;
-    const EffectPlacement& pattern = t.description.placement;
-    EffectPlacement placement = pattern;
-    placement.position = position;
-    placement.velocity = overrides.velocity;
-    placement.start = time_;
-    placement.end = time_ + overrides.duration.value_or(pattern.end - pattern.start);
-    effects_[s].restart(placement, time_, trigger_seed(seed_, t.name, t.triggered),
-                        static_cast<float>(overrides.rate_scale));
-    ++t.triggered;
-    Slot& slot = slots_[s];
-    ++slot.generation;
-    slot.in_use = true;
-    slot.culled = view_ && !sphere_in_view(*view_, view_aspect_, position, slot.rules.radius, slot.rules.max_distance);
-    return {static_cast<std::uint32_t>(s), slot.generation};
-  }
-  record({WorldEvent::Kind::trigger_refused, {}, time_, 1, position});
-  return {};
-}
-
-std::optional<std::size_t> World::slot_of(EffectHandle handle) const noexcept {
-  const std::size_t s = handle.index();
-  if (!handle || s >= slots_.size()) return std::nullopt;
-  const Slot& slot = slots_[s];
-  if (!slot.in_use || slot.generation != handle.generation()) return std::nullopt;
-  return s;
-}
-
-EffectHandle World::find(std::string_view name) const noexcept {
-  for (std::size_t s = 0; s < scene_effects_.size(); ++s) {
-    if (effects_[s].name() == name && slots_[s].in_use) return {static_cast<std::uint32_t>(s), slots_[s].generation};
-  }
-  return {};
-}
-
-bool World::valid(EffectHandle handle) const noexcept { return slot_of(handle).has_value(); }
-
-const Effect* World::effect(EffectHandle handle) const noexcept {
-  const auto s = slot_of(handle);
-  return s ? &effects_[*s] : nullptr;
-}
-
-bool World::culled(EffectHandle handle) const noexcept {
-  const auto s = slot_of(handle);
-  return s && slots_[*s].culled;
-}
-
-bool World::stop(EffectHandle handle) noexcept {
-  const auto s = slot_of(handle);
-  if (!s) return false;
-  effects_[*s].stop();
-  if (effects_[*s].stage() == Effect::Stage::finished) {
-    slots_[*s].in_use = false;
-    record({WorldEvent::Kind::effect_finished, handle, time_, 0, effects_[*s].emitter_position()});
-    update_views();
-  }
-  return true;
-}
-
-bool World::move(EffectHandle handle, Vec3f position, Vec3f velocity) {
-  if (!finite(position) || !finite(velocity)) {
-    throw std::invalid_argument("World::move needs a finite position and velocity");
-  }
-  const auto s = slot_of(handle);
-  if (!s) return false;
-  effects_[*s].move(position, velocity);
-  return true;
-}
-
-void World::set_view(const Camera& camera, float aspect) {
-  if (!(std::isfinite(aspect) && aspect > 0.0f)) {
-    throw std::invalid_argument("World::set_view needs a finite aspect > 0, got " + std::to_string(aspect));
-  }
-  view_ = camera;
-  view_aspect_ = aspect;
-  update_culling();
-}
-
-void World::update_culling() noexcept {
-  if (!view_) return;
-  for (std::size_t s = 0; s < slots_.size(); ++s) {
-    Slot& slot = slots_[s];
-    if (!slot.in_use) continue;
-    slot.culled = !sphere_in_view(*view_, view_aspect_, effects_[s].emitter_position(), slot.rules.radius,
-                                  slot.rules.max_distance);
-  }
-}
-
-void World::record(const WorldEvent& event) noexcept {
-  if (events_.size() < events_.capacity()) {
-    events_.push_back(event);
-  } else {
-    ++events_dropped_;
-  }
-}
-
-void World::step_effect(std::size_t s, std::uint64_t& allowance) {
-  Effect& effect = effects_[s];
-  Slot& slot = slots_[s];
-  double h = dt_;
-  // A waiting effect only counts time to its start, so culling it would only delay it.
-  if (slot.culled && effect.stage() == Effect::Stage::running) {
-    if (slot.rules.cull == CullPolicy::pause) return;
-    if (slot.rules.cull == CullPolicy::lower_rate) {
-      const auto ratio = static_cast<std::size_t>(options_.culled_step_ratio);
-      if (steps_taken_ % ratio != 0) return;
-      h *= static_cast<double>(ratio);
-    }
-  }
-  const std::uint64_t overflowed = effect.overflowed();
-  const std::uint64_t limited = effect.budget_limited();
-  effect.step(integrator_, h, allowance);
-  guard_effect(s, h);
-  const EffectHandle handle(static_cast<std::uint32_t>(s), slot.generation);
-  const double now = time_ + dt_;
-  for (const EffectLayer& layer : effect.layers()) {
-    if (!layer.blueprint.death_burst || !layer.system) continue;
-    for (const ParticleDeath& death : layer.system->deaths()) {
-      record({WorldEvent::Kind::burst, handle, now, layer.blueprint.death_burst->count, Vec3f(death.x, death.y, death.z)});
-    }
-  }
-  if (effect.overflowed() != overflowed) {
-    record({WorldEvent::Kind::pool_overflowed, handle, now, effect.overflowed() - overflowed, effect.emitter_position()});
-  }
-  if (effect.budget_limited() != limited) {
-    record({WorldEvent::Kind::budget_limited, handle, now, effect.budget_limited() - limited, effect.emitter_position()});
-  }
-  if (effect.stage() == Effect::Stage::finished) {
-    slot.in_use = false;
-    record({WorldEvent::Kind::effect_finished, handle, now, 0, effect.emitter_position()});
-  }
-}
-
-void World::guard_effect(std::size_t s, double h) {
-  Effect& effect = effects_[s];
-  for (std::size_t layer = 0; layer < effect.layers().size(); ++layer) {
-    ParticleSystem* system = effect.system(layer);
-    if (system == nullptr) continue;
-    const std::optional<ParticleFault> bad = first_fault(system->pool(), guard_.limits);
-    if (!bad) continue;
-    // A fault is rare: describing it may allocate.
-    NumericalFault fault{EffectHandle(static_cast<std::uint32_t>(s), slots_[s].generation), effect.name(),
-                         effect.type(), effect.layers()[layer].blueprint.name, steps_taken_ + 1, time_ + dt_, *bad, 0,
-                         guard_.on_fault, fault_cause(system->model(), system->pool(), integrator_, h)};
-    if (guard_.on_fault == FaultAction::remove) {
-      fault.removed = remove_faults(system->pool(), guard_.limits);
-    } else {
-      fault.removed = effect.alive();
-      effect.halt();
-    }
-    record({WorldEvent::Kind::numerical_fault, fault.effect, fault.time, fault.removed, bad->position});
-    faults_.push_back(std::move(fault));
-    if (effect.stage() == Effect::Stage::finished) return;
-  }
-}
-
-void World::step_once() {
-  const std::uint64_t budget = options_.particle_budget;
-  const std::uint64_t live = alive();
-  std::uint64_t allowance = budget == 0 ? std::numeric_limits<std::uint64_t>::max() : budget - std::min(budget, live);
-  arena_->execute([&] {
-    for (std::size_t s = 0; s < effects_.size(); ++s) {
-      if (slots_[s].in_use) step_effect(s, allowance);
-    }
-  });
-  ++steps_taken_;
-  // Accumulated like each system's own clock, so the two always agree.
-  time_ += dt_;
-}
-
-void World::step() {
-  begin_events();
-  update_culling();
-  step_once();
-  update_views();
-  events_seen_ = events_.size();
-}
-
-std::size_t World::advance(double frame_dt) {
-  if (!(std::isfinite(frame_dt) && frame_dt >= 0.0)) {
-    throw std::invalid_argument("World::advance needs a non-negative frame time, got " + std::to_string(frame_dt));
-  }
-  begin_events();
-  update_culling();
-  pending_ += frame_dt;
-  const double owed = std::floor(pending_ / dt_ + kStepTolerance);
-  const auto cap = static_cast<double>(options_.max_steps_per_advance);
-  const std::size_t steps = static_cast<std::size_t>(std::min(owed, cap));
-  for (std::size_t i = 0; i < steps; ++i) step_once();
-  pending_ = std::max(0.0, pending_ - static_cast<double>(steps) * dt_);
-  if (owed > cap) {
-    // Keep the fraction of a step owed; drop the whole steps beyond the cap.
-    const double dropped = (owed - cap) * dt_;
-    dropped_ += dropped;
-    pending_ = std::max(0.0, pending_ - dropped);
-  }
-  update_views();
-  events_seen_ = events_.size();
-  return steps;
-}
-
-void World::update_views() {
-  views_.clear();
-  for (std::size_t s = 0; s < effects_.size(); ++s) {
-    if (!slots_[s].in_use) continue;
-    const Effect& effect = effects_[s];
-    for (const EffectLayer& layer : effect.layers()) {
-      if (!layer.system || layer.system->pool().alive() == 0) continue;
-      const ParticlePool& pool = layer.system->pool();
-      views_.push_back({EffectHandle(static_cast<std::uint32_t>(s), slots_[s].generation), effect.name(),
-                        layer.blueprint.name, effect.blend(), pool.alive(), pool.live(Attribute::px),
-                        pool.live(Attribute::py), pool.live(Attribute::pz), pool.live(Attribute::vx),
-                        pool.live(Attribute::vy), pool.live(Attribute::vz), live_column(pool, Attribute::red),
-                        live_column(pool, Attribute::green), live_column(pool, Attribute::blue),
-                        live_column(pool, Attribute::alpha), live_column(pool, Attribute::size)});
-    }
-  }
-}
-
-std::size_t World::alive() const noexcept {
-  std::size_t n = 0;
-  for (const Effect& effect : effects_) n += effect.alive();
-  return n;
-}
-
-std::size_t World::bytes() const noexcept {
-  std::size_t n = 0;
-  for (const Effect& effect : effects_) n += effect.bytes();
-  return n;
-}
-
-std::string World::state_hash() const {
-  StateHash hash;
-  for (const Effect& effect : effects_) {
-    for (const EffectLayer& layer : effect.layers()) {
-      if (layer.system) hash_pool(layer.system->pool(), hash);
-    }
-  }
-  return hash.hex();
-}
+std::size_t World::steps_taken() const noexcept { return impl_->steps_taken(); }
+double World::time() const noexcept { return impl_->time(); }
+double World::dt() const noexcept { return impl_->dt(); }
+double World::fps() const noexcept { return impl_->fps(); }
+std::string_view World::integrator() const noexcept { return name(impl_->integrator()); }
+const Camera& World::camera() const noexcept { return impl_->camera(); }
+tbb::task_arena& World::arena() const noexcept { return impl_->arena(); }
+int World::threads() const noexcept { return impl_->arena().max_concurrency(); }
+double World::pending_time() const noexcept { return impl_->pending_time(); }
+double World::dropped_time() const noexcept { return impl_->dropped_time(); }
+std::size_t World::bytes() const noexcept { return impl_->bytes(); }
+std::string World::state_hash() const { return impl_->state_hash(); }
 
 }  // namespace plume

@@ -1,13 +1,14 @@
 #pragma once
 // A read-only view of one layer's live particles, as World::particles() hands them out:
-// columns of `count` floats, valid until the World next steps. Colour and size are empty
+// columns of `count` values, valid until the World next steps. Colour and size are empty
 // where the layer has no such columns.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string_view>
 
-#include "plume/blend_mode.hpp"
-#include "plume/effect_handle.hpp"
+#include <plume/blend_mode.hpp>
+#include <plume/effect_handle.hpp>
 
 namespace plume {
 
@@ -20,6 +21,13 @@ struct ParticleView {
   std::span<const float> x, y, z;     // m
   std::span<const float> vx, vy, vz;  // m/s: draw at x + alpha dt v to interpolate (World::interpolation)
   std::span<const float> red, green, blue, alpha, size;
+  // Each particle's id, unique in its layer for the effect's whole run and in spawn order:
+  // what a host keys trails or sounds by, since compaction moves particles between slots.
+  std::span<const std::uint64_t> id;
+  // The springs of a spring-mass effect (cloth, jello), as pairs of indices into the
+  // columns above: springs[2k] and springs[2k + 1] are the ends of spring k. Empty for
+  // effects without springs.
+  std::span<const std::uint32_t> springs;
 };
 
 }  // namespace plume

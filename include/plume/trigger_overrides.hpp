@@ -2,12 +2,12 @@
 // What a trigger may change of the effect it starts, beside where it starts.
 #include <optional>
 
-#include "core/vec3.hpp"
+#include <plume/float3.hpp>
 
 namespace plume {
 
 struct TriggerOverrides {
-  Vec3f velocity{0.0f, 0.0f, 0.0f};  // m/s: the emitter moves on at this until World::move
+  Float3 velocity{};  // m/s: the emitter moves on at this until World::move
   // Seconds it emits, > 0 (infinity: until stopped); default the template's end - start,
   // which for a preset is forever.
   std::optional<double> duration{};

@@ -5,8 +5,8 @@
 // call are counted in World::events_dropped() rather than allocated for.
 #include <cstdint>
 
-#include "core/vec3.hpp"
-#include "plume/effect_handle.hpp"
+#include <plume/float3.hpp>
+#include <plume/effect_handle.hpp>
 
 namespace plume {
 
@@ -23,7 +23,7 @@ struct WorldEvent {
   EffectHandle effect;  // null for trigger_refused
   double time = 0.0;    // the World's time at the end of the step
   std::uint64_t count = 0;
-  Vec3f position{0.0f, 0.0f, 0.0f};  // burst: where; trigger_refused: where it was asked for
+  Float3 position{};  // burst: where; trigger_refused: where it was asked for
 };
 
 }  // namespace plume

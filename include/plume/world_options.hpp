@@ -1,11 +1,12 @@
 #pragma once
-#include <tbb/task_arena.h>
-
+// How a host runs a World. Every field has a default; name only what differs:
+//   plume::World world(scene, {.threads = 2, .particle_budget = 200'000});
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-#include "plume/effect_rules.hpp"
+#include <plume/effect_rules.hpp>
+#include <plume/task_arena.hpp>
 
 namespace plume {
 
@@ -13,7 +14,6 @@ namespace plume {
 // before any work; far beyond any core count Plume is run on.
 inline constexpr int kMaxThreads = 1024;
 
-// How a host runs a World. Every field has a default; name only what differs.
 struct WorldOptions {
   int threads = 0;  // worker threads, in [0, kMaxThreads]; 0 means all cores (or the host's arena)
   // The host's arena to run every step in, instead of one of the World's own; it must

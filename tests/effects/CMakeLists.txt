@@ -10,6 +10,7 @@ plume_test_binary(plume_effects_tests
   world/effect_window_test.cpp
   world/world_advance_test.cpp
   world/world_budget_test.cpp
+  world/camera_view_test.cpp
   world/world_culling_test.cpp
   world/world_guard_test.cpp
   world/world_triggers_test.cpp

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 #include "tests/effects/plume_program.hpp"
 
 namespace plume {
@@ -69,8 +69,8 @@ TEST_F(EffectsCli, OptionsOverrideTheScene) {
   const ProgramRun run = plume("simulate '" + kPendulum + "' --hash --steps 30 --dt 0.002 --integrator rk4");
   ASSERT_EQ(run.status, 0) << run.err;
   Scene scene = load_scene(kPendulum);
-  scene.dt = 0.002;
-  scene.integrator = Integrator::rk4;
+  scene.set_dt(0.002);
+  scene.set_integrator("rk4");
   World world(scene, {});
   for (int i = 0; i < 30; ++i) world.step();
   EXPECT_EQ(run.out, "state-hash: " + world.state_hash() + "\n");
@@ -100,7 +100,7 @@ TEST_F(EffectsCli, DumpWritesTheFinalStateInSerialOrder) {
 
   World world(load_scene(kRain), {});
   for (int i = 0; i < 10; ++i) world.step();
-  const ParticlePool& pool = world.effects()[0].system()->pool();
+  const ParticleView& pool = world.particles()[0];
   for (std::size_t row : {std::size_t{1}, std::size_t{5000}, std::size_t{10000}}) {
     const std::vector<std::string> f = fields_of(lines[row]);
     ASSERT_EQ(f.size(), 10u) << lines[row];
@@ -108,11 +108,11 @@ TEST_F(EffectsCli, DumpWritesTheFinalStateInSerialOrder) {
     EXPECT_EQ(std::stod(f[1]), world.time());
     EXPECT_EQ(f[2], "rain");
     const std::size_t i = row - 1;
-    EXPECT_EQ(f[3], std::to_string(pool.serial()[i]));
+    EXPECT_EQ(f[3], std::to_string(pool.id[i]));
     // Every value reads back to the same float bits.
-    EXPECT_EQ(std::stof(f[4]), pool.column(Attribute::px)[i]) << lines[row];
-    EXPECT_EQ(std::stof(f[5]), pool.column(Attribute::py)[i]) << lines[row];
-    EXPECT_EQ(std::stof(f[9]), pool.column(Attribute::vz)[i]) << lines[row];
+    EXPECT_EQ(std::stof(f[4]), pool.x[i]) << lines[row];
+    EXPECT_EQ(std::stof(f[5]), pool.y[i]) << lines[row];
+    EXPECT_EQ(std::stof(f[9]), pool.vz[i]) << lines[row];
   }
 }
 

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "effects/presets/preset_catalogue.hpp"
-#include "effects/scene/scene.hpp"
-#include "effects/world/world.hpp"
+#include "effects/scene/scene_data.hpp"
+#include <plume/world.hpp>
 #include "tests/effects/plume_program.hpp"
 
 namespace plume {
@@ -76,8 +76,9 @@ TEST_F(PlumeCommands, SimulateCommandEveryPresetSceneRunsAndReportsLiveCountsAnd
     // The summary's live counts are the World's.
     World world(load_scene(scene(name)), {.threads = 1});
     for (int i = 0; i < 120; ++i) world.step();
-    for (const Effect& effect : world.effects()) {
-      EXPECT_NE(run.out.find(effect.name() + ": " + std::to_string(effect.alive())), std::string::npos)
+    for (std::size_t slot = 0; slot < world.slot_count(); ++slot) {
+      const EffectStats effect = world.slot_stats(slot);
+      EXPECT_NE(run.out.find(std::string(effect.name) + ": " + std::to_string(effect.alive)), std::string::npos)
           << name << "\n" << run.out;
     }
   }

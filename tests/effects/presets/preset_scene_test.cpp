@@ -1,11 +1,16 @@
-// Scene globals and preset entries: what they set, and the clear error each mistake gets,
+// SceneData globals and preset entries: what they set, and the clear error each mistake gets,
 // naming the file and the JSON path.
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include <plume/world.hpp>
+
+#include "core/pool_hash.hpp"
 #include "effects/presets/preset_catalogue.hpp"
-#include "effects/scene/scene.hpp"
+#include "emitters/rain_block.hpp"
+#include "systems/particle_system.hpp"
+#include "effects/scene/scene_data.hpp"
 #include "plume/scene_error.hpp"
 #include "effects/presets/smoke_preset.hpp"
 
@@ -14,7 +19,7 @@ namespace {
 
 std::string error_of(std::string_view text) {
   try {
-    parse_scene(text, "show.json");
+    parse_scene_data(text, "show.json");
   } catch (const SceneError& e) {
     return e.what();
   }
@@ -24,25 +29,25 @@ std::string error_of(std::string_view text) {
 std::string effect_error(std::string_view entry) { return error_of(R"({"effects": [)" + std::string(entry) + "]}"); }
 
 TEST(PresetScenes, GlobalsSetTheStepTheLengthAndTheCamera) {
-  const Scene scene = parse_scene(R"({"fps": 50, "substeps": 4, "duration": 3,
+  const SceneData scene = parse_scene_data(R"({"fps": 50, "substeps": 4, "duration": 3,
       "camera": {"eye": [1, 2, 3], "target": [0, 1, 0], "up": [0, 2, 0], "fov": 60}})", "show.json");
   EXPECT_EQ(scene.fps, 50.0);
   EXPECT_DOUBLE_EQ(scene.dt, 1.0 / 200.0);
   EXPECT_EQ(scene.steps, 600u);
-  EXPECT_EQ(scene.camera.eye, Vec3f(1, 2, 3));
-  EXPECT_EQ(scene.camera.target, Vec3f(0, 1, 0));
-  EXPECT_EQ(scene.camera.up, Vec3f(0, 1, 0));  // normalised
+  EXPECT_EQ(scene.camera.eye, (Float3{1, 2, 3}));
+  EXPECT_EQ(scene.camera.target, (Float3{0, 1, 0}));
+  EXPECT_EQ(scene.camera.up, (Float3{0, 1, 0}));  // normalised
   EXPECT_EQ(scene.camera.fov_degrees, 60.0f);
-  EXPECT_EQ(parse_scene(R"({"dt": 0.01, "duration": 2.5})", "s.json").steps, 250u);
+  EXPECT_EQ(parse_scene_data(R"({"dt": 0.01, "duration": 2.5})", "s.json").steps, 250u);
 }
 
 TEST(PresetScenes, AnEntryPlacesItsPresetAndOverridesOnlyWhatItNames) {
-  const Scene scene = parse_scene(R"({"effects": [{"type": "smoke", "name": "chimney", "position": [1, 5, 0],
+  const SceneData scene = parse_scene_data(R"({"effects": [{"type": "smoke", "name": "chimney", "position": [1, 5, 0],
       "velocity": [2, 0, 0], "start": 1, "end": 4, "rate": 25, "lifetime": [1, 2],
       "shape": {"type": "sphere", "radius": 0.5}, "size_over_life": [[0, 1], [1, 3]], "blend": "additive"}]})",
                                   "show.json");
   ASSERT_EQ(scene.effects.size(), 1u);
-  const EffectDescription& d = scene.effects[0];
+  const EffectSpec& d = scene.effects[0];
   EXPECT_EQ(d.name, "chimney");
   EXPECT_EQ(d.type, "smoke");
   EXPECT_EQ(d.placement.position, Vec3f(1, 5, 0));
@@ -69,7 +74,7 @@ TEST(PresetScenes, EveryListedDefaultReadsBackAsItself) {
     nlohmann::ordered_json entry = {{"type", preset.type}};
     for (const ParameterValue& p : preset.defaults) entry[std::string(p.name)] = p.value;
     const std::string text = R"({"effects": [)" + entry.dump() + "]}";
-    const Scene scene = parse_scene(text, "show.json");
+    const SceneData scene = parse_scene_data(text, "show.json");
     const std::vector<ParameterValue> read = parameter_values(scene.effects[0]);
     ASSERT_EQ(read.size(), preset.defaults.size());
     for (std::size_t i = 0; i < read.size(); ++i) {
@@ -152,6 +157,29 @@ TEST(PresetScenes, GlobalsThatExcludeEachOther) {
   EXPECT_EQ(error_of(R"({"camera": {"eye": [0, 0, 0], "target": [0, 0, 0]}})"),
             "show.json: /camera: the camera's eye and target coincide: it looks nowhere");
   EXPECT_EQ(error_of(R"({"camera": {"eyes": [0, 0, 0]}})"), "show.json: /camera/eyes: unknown key (did you mean \"eye\"?)");
+}
+
+}  // namespace
+}  // namespace plume
+
+namespace plume {
+namespace {
+
+// rain.json builds exactly the particle system its comment describes: W1's rain block under
+// gravity and drag above a ground plane.
+TEST(PresetScenes, RainSceneMatchesAParticleSystemBuiltByHand) {
+  const Scene scene = load_scene(PLUME_SCENES_DIR "/rain.json");
+  ParticleSystem by_hand(PoolDescription{10000, ColumnGroup{}},
+                         ParticleModel{{Gravity{{0.0f, -9.81f, 0.0f}}, Drag{0.1f}}, {}, {Plane{}}, {}});
+  spawn_rain_block(by_hand.pool(), 10000);
+  World world(scene, {.threads = 2});
+  for (int i = 0; i < 60; ++i) {
+    by_hand.step(Integrator::symplectic_euler, 1.0 / 240.0);
+    world.step();
+  }
+  StateHash expected;
+  hash_pool(by_hand.pool(), expected);
+  EXPECT_EQ(world.state_hash(), expected.hex());
 }
 
 }  // namespace

@@ -7,8 +7,9 @@
 #include <cmath>
 #include <string>
 
-#include "effects/scene/scene.hpp"
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
+
+#include "effects/world/world_access.hpp"
 
 namespace plume {
 namespace {
@@ -25,7 +26,7 @@ void run(World& world, double seconds) {
 }
 
 const ParticlePool& pool_of(const World& world, std::size_t effect = 0, std::size_t layer = 0) {
-  return world.effects()[effect].system(layer)->pool();
+  return WorldAccess::impl(world).effects()[effect].system(layer)->pool();
 }
 
 TEST(EffectPresets, SnowSettlesOnTheGroundAndStays) {
@@ -73,18 +74,18 @@ TEST(EffectPresets, FireBurnsOutWithinItsLifetime) {
   // Lifetimes at most 0.9 s: 0.9 s after the fire stops emitting, nothing is left.
   World world = world_of(R"({"type": "fire", "end": 0.5, "rate": 2000})");
   run(world, 0.5);
-  const Effect& fire = world.effects()[0];
-  ASSERT_GT(fire.alive(), 500u);
-  for (std::size_t i = 0; i < fire.alive(); ++i) {
+  const auto fire = [&world] { return world.slot_stats(0); };
+  ASSERT_GT(fire().alive, 500u);
+  for (std::size_t i = 0; i < fire().alive; ++i) {
     const ParticlePool& pool = pool_of(world);
     ASSERT_LT(pool.column(Attribute::age)[i], pool.column(Attribute::lifetime)[i]);
     ASSERT_LE(pool.column(Attribute::lifetime)[i], 0.9f);
   }
   run(world, 0.9 + world.dt());
-  EXPECT_EQ(fire.alive(), 0u);
-  EXPECT_EQ(fire.stage(), Effect::Stage::finished);
-  EXPECT_EQ(fire.bytes(), 0u);
-  EXPECT_EQ(fire.spawned(), 1000u);  // 2000 /s for 0.5 s
+  EXPECT_EQ(fire().alive, 0u);
+  EXPECT_EQ(fire().stage, EffectStage::finished);
+  EXPECT_EQ(fire().bytes, 0u);
+  EXPECT_EQ(fire().spawned, 1000u);  // 2000 /s for 0.5 s
 }
 
 TEST(EffectPresets, ARocketBurstsIntoExactlyItsSparks) {
@@ -100,7 +101,7 @@ TEST(EffectPresets, ARocketBurstsIntoExactlyItsSparks) {
   EXPECT_EQ(pool_of(world, 0, 0).alive(), 0u);
   const ParticlePool& sparks = pool_of(world, 0, 1);
   ASSERT_EQ(sparks.alive(), 137u);
-  EXPECT_EQ(world.effects()[0].spawned(), 138u);
+  EXPECT_EQ(world.slot_stats(0).spawned, 138u);
   // The shell flies out around the rocket and carries 0.3 of its upward speed.
   double mean_vy = 0.0;
   for (float vy : sparks.live(Attribute::vy)) mean_vy += vy / 137.0;
@@ -110,7 +111,7 @@ TEST(EffectPresets, ARocketBurstsIntoExactlyItsSparks) {
   run(world, 1.8);  // none has died yet (lifetimes from 2 s), so slot 0 holds the same spark
   EXPECT_LT(sparks.column(Attribute::alpha)[0], alpha_at_burst);
   run(world, 1.2);
-  EXPECT_EQ(world.effects()[0].alive(), 0u);
+  EXPECT_EQ(world.slot_stats(0).alive, 0u);
 }
 
 TEST(EffectPresets, APoolNeverExceedsItsCapacityAndCountsWhatItDropped) {
@@ -118,15 +119,15 @@ TEST(EffectPresets, APoolNeverExceedsItsCapacityAndCountsWhatItDropped) {
   std::size_t most = 0;
   for (int i = 0; i < 240; ++i) {
     world.step();
-    most = std::max(most, world.effects()[0].alive());
-    ASSERT_LE(world.effects()[0].alive(), 600u);
+    most = std::max(most, world.slot_stats(0).alive);
+    ASSERT_LE(world.slot_stats(0).alive, 600u);
   }
   EXPECT_EQ(pool_of(world).capacity(), 600u);
   EXPECT_EQ(most, 600u);
-  const Effect& fire = world.effects()[0];
-  EXPECT_GT(fire.overflowed(), 0u);
+  const auto fire = [&world] { return world.slot_stats(0); };
+  EXPECT_GT(fire().overflowed, 0u);
   // Every spawn asked for was either made or counted as dropped.
-  EXPECT_NEAR(static_cast<double>(fire.spawned() + fire.overflowed()), 5000.0 * world.time(), 1.0);
+  EXPECT_NEAR(static_cast<double>(fire().spawned + fire().overflowed), 5000.0 * world.time(), 1.0);
 }
 
 TEST(EffectPresets, EveryPresetHashesTheSameAtOneTwoAndFourThreads) {
@@ -142,7 +143,7 @@ TEST(EffectPresets, EveryPresetHashesTheSameAtOneTwoAndFourThreads) {
     for (int threads : {1, 2, 4}) {
       World world = world_of(preset, threads);
       run(world, 1.0);
-      ASSERT_GT(world.effects()[0].alive(), 2 * kChunk) << preset;  // several chunks, so threads share work
+      ASSERT_GT(world.slot_stats(0).alive, 2 * kChunk) << preset;  // several chunks, so threads share work
       hashes[k++] = world.state_hash();
     }
     EXPECT_EQ(hashes[1], hashes[0]) << preset;

@@ -5,9 +5,10 @@
 #include <algorithm>
 #include <string>
 
-#include "effects/scene/scene.hpp"
-#include "plume/scene_error.hpp"
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
+
+#include "effects/scene/scene_data.hpp"
+#include "effects/world/world_access.hpp"
 #include "systems/mechanical_energy.hpp"
 #include "tests/effects/plume_program.hpp"
 
@@ -26,7 +27,7 @@ std::string error_of(std::string_view text) {
 std::string effect_error(std::string_view entry) { return error_of(R"({"effects": [)" + std::string(entry) + "]}"); }
 
 TEST(SpringEffects, AClothEntryTakesTheDocumentedDefaults) {
-  const Scene scene = parse_scene(R"({"effects": [{"type": "cloth"}]})", "cloth.json");
+  const SceneData scene = parse_scene_data(R"({"effects": [{"type": "cloth"}]})", "cloth.json");
   const ClothParameters& p = std::get<ClothEffect>(scene.effects[0].kind).parameters;
   EXPECT_EQ(scene.effects[0].name, "cloth0");
   EXPECT_EQ(p.width, 32u);
@@ -44,7 +45,7 @@ TEST(SpringEffects, AClothIsPlacedAtItsPositionAndHeldByItsPins) {
   World world(parse_scene(R"({"effects": [{"type": "cloth", "name": "flag", "position": [5, 3, -2],
       "velocity": [0, 0, 1], "width": 4, "height": 3, "spacing": 0.5, "across": [0, 0, 1], "down": [0, -1, 0],
       "pinned_corners": ["top_left"], "pinned": [3]}]})", "cloth.json"));
-  const Effect& flag = world.effects()[0];
+  const Effect& flag = WorldAccess::impl(world).effects()[0];
   EXPECT_EQ(flag.type(), "cloth");
   const ParticlePool& pool = flag.system()->pool();
   ASSERT_EQ(pool.alive(), 12u);
@@ -69,7 +70,7 @@ TEST(SpringEffects, ClothFallsOntoTheScenesGroundAndTheScenesWindPushesIt) {
       "effects": [{"type": "cloth", "position": [0, 1, 0], "width": 8, "height": 8, "spacing": 0.1,
                    "across": [1, 0, 0], "down": [0, 0, 1], "pinned_corners": []}]})", "cloth.json"),
               {.threads = 1});
-  const ParticlePool& pool = world.effects()[0].system()->pool();
+  const ParticlePool& pool = WorldAccess::impl(world).effects()[0].system()->pool();
   const float epsilon = Plane{}.epsilon;
   float lowest = 1.0f;
   for (int i = 0; i < 480; ++i) {
@@ -88,12 +89,12 @@ TEST(SpringEffects, ClothFallsOntoTheScenesGroundAndTheScenesWindPushesIt) {
 TEST(SpringEffects, AJelloIsALatticeAboveItsPosition) {
   World world(parse_scene(R"({"effects": [{"type": "jello", "position": [1, 2, 3], "size": 3, "spacing": 0.2}]})",
                           "jello.json"));
-  const ParticlePool& pool = world.effects()[0].system()->pool();
+  const ParticlePool& pool = WorldAccess::impl(world).effects()[0].system()->pool();
   ASSERT_EQ(pool.alive(), 27u);
   EXPECT_EQ(pool.column(Attribute::py)[0], 2.0f);
   EXPECT_FLOAT_EQ(pool.column(Attribute::px)[26], 1.4f);
   EXPECT_FLOAT_EQ(pool.column(Attribute::pz)[26], 3.4f);
-  EXPECT_EQ(world.effects()[0].type(), "jello");
+  EXPECT_EQ(world.slot_stats(0).type, "jello");
 }
 
 TEST(SpringEffects, BadParametersNameTheirJsonPath) {
@@ -120,10 +121,10 @@ TEST(SpringEffects, BadParametersNameTheirJsonPath) {
 
 TEST(SpringEffects, TheExampleScenesLoad) {
   const Scene cloth = load_scene(testing_support::scene_path("cloth.json"));
-  EXPECT_EQ(cloth.integrator, Integrator::implicit_euler);
-  EXPECT_EQ(cloth.effects[0].type, "cloth");
+  EXPECT_EQ(cloth.integrator(), "implicit_euler");
+  EXPECT_EQ(cloth.effect_type(0), "cloth");
   const Scene jello = load_scene(testing_support::scene_path("jello.json"));
-  EXPECT_EQ(jello.effects[0].type, "jello");
+  EXPECT_EQ(jello.effect_type(0), "jello");
 }
 
 using testing_support::ProgramRun;

@@ -13,7 +13,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/forces/spring_set.hpp"
+#include "core/plane_collider.hpp"
 #include "effects/render/render_error.hpp"
+#include "effects/scene/float3_conversion.hpp"
+#include "effects/world/pool_view.hpp"
 
 namespace plume {
 namespace {
@@ -60,8 +64,27 @@ RenderStyle black() {
   return style;
 }
 
+// A pool to draw, as the World would show it: its blend mode and, for a spring mesh, its springs.
+struct SpriteLayer {
+  const ParticlePool* pool = nullptr;
+  BlendMode blend = BlendMode::alpha;
+  const SpringSet* springs = nullptr;
+};
+
 Image draw(Renderer& renderer, const std::vector<SpriteLayer>& layers, std::span<const Plane> grounds = {}) {
-  return renderer.render(RenderScene{test_camera(), layers, grounds});
+  std::vector<ParticleView> views;
+  std::vector<std::vector<std::uint32_t>> spring_ends(layers.size());
+  for (std::size_t l = 0; l < layers.size(); ++l) {
+    ParticleView view = pool_view(*layers[l].pool, layers[l].blend);
+    if (layers[l].springs != nullptr) {
+      for (const DampedSpring& spring : layers[l].springs->springs()) spring_ends[l].insert(spring_ends[l].end(), {spring.a, spring.b});
+      view.springs = spring_ends[l];
+    }
+    views.push_back(view);
+  }
+  std::vector<PlaneView> ground_views;
+  for (const Plane& plane : grounds) ground_views.push_back({to_float3(plane.point), to_float3(plane.normal)});
+  return renderer.render(RenderScene{test_camera(), views, ground_views});
 }
 
 int brightness(const Image& image, int x, int y) {

@@ -3,8 +3,7 @@
 
 #include <string>
 
-#include "effects/scene/scene.hpp"
-#include "plume/scene_error.hpp"
+#include <plume/scene.hpp>
 
 namespace plume {
 namespace {

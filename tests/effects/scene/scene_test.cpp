@@ -1,4 +1,4 @@
-#include "effects/scene/scene.hpp"
+#include "effects/scene/scene_data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,12 +8,12 @@
 namespace plume {
 namespace {
 
-const ParticlesEffect& particles_of(const Scene& scene, std::size_t i) {
+const ParticlesEffect& particles_of(const SceneData& scene, std::size_t i) {
   return std::get<ParticlesEffect>(scene.effects.at(i).kind);
 }
 
 TEST(EffectsScene, EmptyObjectGivesTheDefaults) {
-  const Scene s = parse_scene("{}", "empty.json");
+  const SceneData s = parse_scene_data("{}", "empty.json");
   EXPECT_EQ(s.dt, 1.0 / 240.0);
   EXPECT_EQ(s.integrator, Integrator::symplectic_euler);
   EXPECT_EQ(s.seed, 1u);
@@ -25,7 +25,7 @@ TEST(EffectsScene, EmptyObjectGivesTheDefaults) {
 }
 
 TEST(EffectsScene, ReadsTopLevelSettings) {
-  const Scene s = parse_scene(R"({"dt": 0.01, "integrator": "rk4", "seed": 18446744073709551615,
+  const SceneData s = parse_scene_data(R"({"dt": 0.01, "integrator": "rk4", "seed": 18446744073709551615,
                                   "threads": 3, "steps": 1e3})", "s.json");
   EXPECT_EQ(s.dt, 0.01);
   EXPECT_EQ(s.integrator, Integrator::rk4);
@@ -35,7 +35,7 @@ TEST(EffectsScene, ReadsTopLevelSettings) {
 }
 
 TEST(EffectsScene, ForcesAndPlanesTakeTheCoreDefaults) {
-  const Scene s = parse_scene(R"({
+  const SceneData s = parse_scene_data(R"({
       "forces": [{"type": "gravity"}, {"type": "drag"}, {"type": "wind"}, {"type": "vortex"},
                  {"type": "attractor"}],
       "planes": [{}]})", "s.json");
@@ -52,7 +52,7 @@ TEST(EffectsScene, ForcesAndPlanesTakeTheCoreDefaults) {
 }
 
 TEST(EffectsScene, ReadsEveryForceField) {
-  const Scene s = parse_scene(R"({"forces": [
+  const SceneData s = parse_scene_data(R"({"forces": [
       {"type": "gravity", "g": [0, -1.5, 0]},
       {"type": "drag", "k": 0.25},
       {"type": "wind", "velocity": [3, 0, 0], "coefficient": 0.5, "gust_amplitude": 0.2, "gust_frequency": 2},
@@ -73,7 +73,7 @@ TEST(EffectsScene, ReadsEveryForceField) {
 }
 
 TEST(EffectsScene, PlaneNormalIsNormalised) {
-  const Scene s = parse_scene(R"({"planes": [{"point": [0, 1, 0], "normal": [3, 4, 0], "restitution": 1,
+  const SceneData s = parse_scene_data(R"({"planes": [{"point": [0, 1, 0], "normal": [3, 4, 0], "restitution": 1,
                                              "friction": 0.5, "epsilon": 0}]})", "s.json");
   EXPECT_FLOAT_EQ(s.planes[0].normal.x(), 0.6f);
   EXPECT_FLOAT_EQ(s.planes[0].normal.y(), 0.8f);
@@ -84,7 +84,7 @@ TEST(EffectsScene, PlaneNormalIsNormalised) {
 }
 
 TEST(EffectsScene, GeneratedEffectDefaultsItsNameLayoutAndCount) {
-  const Scene s = parse_scene(R"({"effects": [{"type": "particles", "generate": {}},
+  const SceneData s = parse_scene_data(R"({"effects": [{"type": "particles", "generate": {}},
                                               {"type": "particles", "name": "rain", "generate": {"count": 7}}]})",
                               "s.json");
   ASSERT_EQ(s.effects.size(), 2u);
@@ -97,7 +97,7 @@ TEST(EffectsScene, GeneratedEffectDefaultsItsNameLayoutAndCount) {
 }
 
 TEST(EffectsScene, GivenParticlesWithPinsAndSprings) {
-  const Scene s = parse_scene(R"({"effects": [{"type": "particles", "name": "pair",
+  const SceneData s = parse_scene_data(R"({"effects": [{"type": "particles", "name": "pair",
       "particles": [{"x": [0, 1, 0], "v": [1, 2, 3], "mass": 4}, {"x": [3, 5, 0], "mass": 0}, {}],
       "springs": [{"a": 0, "b": 1, "rest": 1.5, "ks": 100, "kd": 1}, {"a": 1, "b": 0}, {"a": 2, "b": 0}],
       "forces": [{"type": "drag", "k": 1}], "planes": [{"normal": [0, 0, 1]}]}]})", "s.json");
@@ -124,7 +124,7 @@ TEST(EffectsScene, GivenParticlesWithPinsAndSprings) {
 }
 
 TEST(EffectsScene, LoadsTheExampleScenes) {
-  const Scene rain = load_scene(PLUME_SCENES_DIR "/rain.json");
+  const SceneData rain = load_scene_data(PLUME_SCENES_DIR "/rain.json");
   EXPECT_EQ(rain.dt, 1.0 / 240.0);
   EXPECT_EQ(rain.integrator, Integrator::symplectic_euler);
   EXPECT_EQ(rain.forces.size(), 2u);
@@ -134,7 +134,7 @@ TEST(EffectsScene, LoadsTheExampleScenes) {
   ASSERT_EQ(rain.effects.size(), 1u);
   EXPECT_EQ(particle_count(std::get<ParticlesEffect>(rain.effects[0].kind)), 10000u);
 
-  const Scene pendulum = load_scene(PLUME_SCENES_DIR "/pendulum.json");
+  const SceneData pendulum = load_scene_data(PLUME_SCENES_DIR "/pendulum.json");
   ASSERT_EQ(pendulum.effects.size(), 1u);
   const ParticlesEffect& chain = std::get<ParticlesEffect>(pendulum.effects[0].kind);
   EXPECT_FALSE(chain.springs.empty());

@@ -17,10 +17,10 @@ TEST(ShowcaseScene, IsScenesShowcaseJsonAsBuilt) {
 TEST(ShowcaseScene, ShowsOffTheCampfireSmokeSnowFireworksAndAClothBanner) {
   const Scene scene = showcase_scene();
   std::set<std::string> types;
-  for (const EffectDescription& effect : scene.effects) types.insert(effect.type);
+  for (std::size_t i = 0; i < scene.effect_count(); ++i) types.emplace(scene.effect_type(i));
   EXPECT_EQ(types, (std::set<std::string>{"cloth", "fire", "fireworks", "smoke", "snow"}));
-  EXPECT_EQ(scene.fps, 30.0);
-  EXPECT_NEAR(static_cast<double>(scene.steps) * scene.dt, 12.0, 1e-9);
+  EXPECT_EQ(scene.fps(), 30.0);
+  EXPECT_NEAR(static_cast<double>(scene.steps()) * scene.dt(), 12.0, 1e-9);
 }
 
 }  // namespace

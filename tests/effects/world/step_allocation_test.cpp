@@ -7,8 +7,7 @@
 
 #include <cmath>
 
-#include "effects/scene/scene.hpp"
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 #include "tests/core/allocation_counter.hpp"
 
 namespace plume {
@@ -26,7 +25,7 @@ TEST(StepAllocation, APresetSceneStepsWithoutAllocatingAfterWarmUp) {
   const std::size_t before = test_support::heap_allocations();
   for (int i = 0; i < 240; ++i) world.step();
   EXPECT_EQ(test_support::heap_allocations() - before, 0u);
-  EXPECT_GT(world.effects()[0].alive(), 1000u);  // the sparks were really there
+  EXPECT_GT(world.slot_stats(0).alive, 1000u);  // the sparks were really there
 }
 
 
@@ -53,20 +52,20 @@ TEST(StepAllocation, AGameLoopWithTriggersAndDeathsAllocatesNothingPerFrame) {
               {.threads = 1, .particle_budget = 20000, .rules = {{.effect = "fireworks", .max_instances = 4}}});
   world.prepare("fireworks");
   world.prepare("smoke");
-  const EffectHandle smoke = world.trigger("smoke", Vec3f::Zero());
+  const EffectHandle smoke = world.trigger("smoke", Float3{});
   std::size_t events = 0;
   std::size_t drawn = 0;
   const auto frame = [&](int i) {
     const float angle = 0.01f * static_cast<float>(i);
     Camera camera;
-    camera.eye = Vec3f(0.0f, 2.0f, 0.0f);
-    camera.target = camera.eye + Vec3f(std::sin(angle), 0.0f, std::cos(angle));
+    camera.eye = {0.0f, 2.0f, 0.0f};
+    camera.target = {std::sin(angle), 2.0f, std::cos(angle)};
     world.set_view(camera, 16.0f / 9.0f);
     if (i % 30 == 0) {
       const float x = static_cast<float>(i % 7) - 3.0f;
-      world.trigger("fireworks", Vec3f(x, 0.0f, 20.0f), {.duration = 0.4});
+      world.trigger("fireworks", Float3{x, 0.0f, 20.0f}, {.duration = 0.4});
     }
-    world.move(smoke, Vec3f(5.0f * std::cos(angle), 0.0f, 5.0f * std::sin(angle)), Vec3f::Zero());
+    world.move(smoke, Float3{5.0f * std::cos(angle), 0.0f, 5.0f * std::sin(angle)}, Float3{});
     world.advance(1.0 / 60.0);
     events += world.events().size();
     for (const ParticleView& view : world.particles()) drawn += view.count;

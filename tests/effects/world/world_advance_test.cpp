@@ -1,18 +1,18 @@
 // World::advance steps at the scene's fixed dt, carries leftover time between frames, and
 // caps the steps per call, counting the time it drops.
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 
-#include "effects/scene/scene.hpp"
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 
 namespace plume {
 namespace {
 
 Scene scene_with_dt(double dt) {
   Scene scene = parse_scene(R"({"effects": [{"type": "particles", "particles": [{}]}]})", "advance.json");
-  scene.dt = dt;
+  scene.set_dt(dt);
   return scene;
 }
 

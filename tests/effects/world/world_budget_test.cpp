@@ -1,9 +1,9 @@
 // The World's particle budget caps what all effects spawn together, and an effect's rules
 // cap its own pools.
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
-#include "effects/scene/scene.hpp"
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 
 namespace plume {
 namespace {
@@ -25,7 +25,7 @@ TEST(WorldBudget, LiveParticlesNeverExceedTheBudgetAndTheShortfallIsReported) {
     }
   }
   std::uint64_t limited = 0;
-  for (const Effect& effect : world.effects()) limited += effect.budget_limited();
+  for (std::size_t s = 0; s < world.slot_count(); ++s) limited += world.slot_stats(s).budget_limited;
   EXPECT_GT(limited, 0u);
   EXPECT_EQ(reported, limited);
   EXPECT_GT(world.alive(), kBudget * 9 / 10);  // the budget is used, not just respected
@@ -34,7 +34,7 @@ TEST(WorldBudget, LiveParticlesNeverExceedTheBudgetAndTheShortfallIsReported) {
 TEST(WorldBudget, WithoutABudgetNothingIsLimited) {
   World world(parse_scene(kBusyScene, "budget.json"), {.threads = 1});
   for (int i = 0; i < 240; ++i) world.step();
-  for (const Effect& effect : world.effects()) EXPECT_EQ(effect.budget_limited(), 0u);
+  for (std::size_t s = 0; s < world.slot_count(); ++s) EXPECT_EQ(world.slot_stats(s).budget_limited, 0u);
   EXPECT_GT(world.alive(), 3000u);
 }
 
@@ -43,15 +43,14 @@ TEST(WorldBudget, AnEffectsCapBoundsItsPools) {
               {.threads = 1, .rules = {{.effect = "snow", .max_particles = 500}, {.effect = "fireworks", .max_particles = 300}}});
   for (int i = 0; i < 240 * 3; ++i) {
     world.step();
-    ASSERT_LE(world.effects()[0].alive(), 500u);
-    ASSERT_LE(world.effects()[2].alive(), 300u);
+    ASSERT_LE(world.slot_stats(0).alive, 500u);
+    ASSERT_LE(world.slot_stats(2).alive, 300u);
   }
-  std::size_t snow_capacity = world.effects()[0].system()->pool().capacity();
+  std::size_t snow_capacity = world.slot_stats(0).capacity;
   EXPECT_LE(snow_capacity, 500u);
-  EXPECT_GT(world.effects()[0].overflowed(), 0u);  // it wanted more
-  std::size_t show_capacity = 0;
-  for (const EffectLayer& layer : world.effects()[2].layers()) show_capacity += layer.system->pool().capacity();
-  EXPECT_LE(show_capacity, 300u);
+  EXPECT_GT(world.slot_stats(0).overflowed, 0u);  // it wanted more
+  EXPECT_EQ(world.slot_stats(2).layers, 2u);  // rockets and sparks share the cap
+  EXPECT_LE(world.slot_stats(2).capacity, 300u);
 }
 
 TEST(WorldBudget, RulesOutOfRangeAreRejected) {

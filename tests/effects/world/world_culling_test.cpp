@@ -2,9 +2,7 @@
 // resumes exactly where it stopped), stepped at a lower rate, or kept in sync, by its policy.
 #include <gtest/gtest.h>
 
-#include "effects/world/camera_view.hpp"
-#include "effects/scene/scene.hpp"
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 
 namespace plume {
 namespace {
@@ -12,24 +10,14 @@ namespace {
 // Looking down -z from z = 10 sees the origin; looking down +z does not.
 Camera looking(float direction) {
   Camera camera;
-  camera.eye = Vec3f(0.0f, 2.0f, 10.0f);
-  camera.target = camera.eye + Vec3f(0.0f, 0.0f, -direction);
+  camera.eye = {0.0f, 2.0f, 10.0f};
+  camera.target = {0.0f, 2.0f, 10.0f - direction};
   return camera;
 }
 const Camera kTowards = looking(1.0f);
 const Camera kAway = looking(-1.0f);
 
 Scene fire_at_origin() { return parse_scene(R"({"effects": [{"type": "fire", "name": "campfire"}]})", "cull.json"); }
-
-TEST(CameraView, SpheresInFrontAreSeenAndThoseBehindOrFarAreNot) {
-  EXPECT_TRUE(sphere_in_view(kTowards, 16.0f / 9.0f, Vec3f::Zero(), 1.0f, 1000.0f));
-  EXPECT_FALSE(sphere_in_view(kAway, 16.0f / 9.0f, Vec3f::Zero(), 1.0f, 1000.0f));
-  EXPECT_TRUE(sphere_in_view(kAway, 16.0f / 9.0f, Vec3f::Zero(), 11.0f, 1000.0f));  // the eye is inside it
-  EXPECT_FALSE(sphere_in_view(kTowards, 16.0f / 9.0f, Vec3f(0.0f, 0.0f, -5000.0f), 1.0f, 1000.0f));
-  // Just outside the frustum's side but its radius reaches in.
-  EXPECT_FALSE(sphere_in_view(kTowards, 1.0f, Vec3f(20.0f, 2.0f, 0.0f), 0.5f, 1000.0f));
-  EXPECT_TRUE(sphere_in_view(kTowards, 1.0f, Vec3f(20.0f, 2.0f, 0.0f), 15.0f, 1000.0f));
-}
 
 TEST(WorldCulling, APausedEffectCostsNoWorkAndResumesWhereItStopped) {
   World culled(fire_at_origin(), {.threads = 1});
@@ -41,11 +29,11 @@ TEST(WorldCulling, APausedEffectCostsNoWorkAndResumesWhereItStopped) {
   culled.set_view(kAway, 16.0f / 9.0f);
   const EffectHandle fire = culled.find("campfire");
   EXPECT_TRUE(culled.culled(fire));
-  const std::uint64_t work = culled.effects()[0].particle_steps();
-  const double clock = culled.effects()[0].time();
+  const std::uint64_t work = culled.slot_stats(0).particle_steps;
+  const double clock = culled.slot_stats(0).time;
   for (int i = 0; i < 500; ++i) culled.step();
-  EXPECT_EQ(culled.effects()[0].particle_steps(), work);
-  EXPECT_EQ(culled.effects()[0].time(), clock);
+  EXPECT_EQ(culled.slot_stats(0).particle_steps, work);
+  EXPECT_EQ(culled.slot_stats(0).time, clock);
   culled.set_view(kTowards, 16.0f / 9.0f);
   EXPECT_FALSE(culled.culled(fire));
   for (int i = 0; i < 120; ++i) {
@@ -77,25 +65,25 @@ TEST(WorldCulling, ALowerRateStepsTheEffectEveryFewStepsWithThatManyTimesTheStep
                                  .culled_step_ratio = 4});
   for (int i = 0; i < 4; ++i) world.step();  // into the running stage, at a multiple of 4 steps
   world.set_view(kAway, 1.0f);
-  const double clock = world.effects()[0].time();
-  const std::uint64_t work = world.effects()[0].particle_steps();
+  const double clock = world.slot_stats(0).time;
+  const std::uint64_t work = world.slot_stats(0).particle_steps;
   const std::size_t alive = world.alive();
   for (int i = 0; i < 40; ++i) world.step();
-  EXPECT_NEAR(world.effects()[0].time() - clock, 40 * world.dt(), 1e-12);  // in sync, in 10 steps
-  EXPECT_LE(world.effects()[0].particle_steps() - work, 10 * (alive + 400));
-  EXPECT_GT(world.effects()[0].particle_steps(), work);
+  EXPECT_NEAR(world.slot_stats(0).time - clock, 40 * world.dt(), 1e-12);  // in sync, in 10 steps
+  EXPECT_LE(world.slot_stats(0).particle_steps - work, 10 * (alive + 400));
+  EXPECT_GT(world.slot_stats(0).particle_steps, work);
 }
 
 TEST(WorldCulling, TriggeredInstancesAreCulledFromWhereTheyStart) {
   World world(parse_scene("{}", "cull.json"), {.threads = 1});
   world.set_view(kTowards, 1.0f);
-  const EffectHandle seen = world.trigger("smoke", Vec3f::Zero());
-  const EffectHandle unseen = world.trigger("smoke", Vec3f(0.0f, 0.0f, 100.0f));
+  const EffectHandle seen = world.trigger("smoke", Float3{});
+  const EffectHandle unseen = world.trigger("smoke", Float3{0.0f, 0.0f, 100.0f});
   EXPECT_FALSE(world.culled(seen));
   EXPECT_TRUE(world.culled(unseen));
   for (int i = 0; i < 60; ++i) world.step();
-  EXPECT_GT(world.effect(seen)->alive(), 0u);
-  EXPECT_EQ(world.effect(unseen)->particle_steps(), 0u);
+  EXPECT_GT(world.stats(seen)->alive, 0u);
+  EXPECT_EQ(world.stats(unseen)->particle_steps, 0u);
 }
 
 }  // namespace

@@ -6,9 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "effects/scene/scene.hpp"
-#include "plume/scene_error.hpp"
-#include "effects/world/world.hpp"
+#include <plume/scene_error.hpp>
+#include <plume/world.hpp>
 #include "tests/effects/plume_program.hpp"
 
 namespace plume {
@@ -39,11 +38,11 @@ TEST(WorldGuard, AnExplosionIsReportedWithTheEffectParticleAndCauseAndTheEffectS
   EXPECT_NE(text.find("effect \"banner\" (cloth) blew up at step"), std::string::npos) << text;
   ASSERT_FALSE(world.events().empty());
   EXPECT_EQ(world.events().front().kind, WorldEvent::Kind::numerical_fault);
-  EXPECT_EQ(world.effects()[0].stage(), Effect::Stage::finished);
+  EXPECT_EQ(world.slot_stats(0).stage, EffectStage::finished);
   EXPECT_FALSE(world.valid(fault.effect));
   for (int i = 0; i < 100; ++i) world.step();
   EXPECT_EQ(world.faults().size(), 1u);
-  EXPECT_GT(world.effects()[1].alive(), 0u);  // the smoke went on
+  EXPECT_GT(world.slot_stats(1).alive, 0u);  // the smoke went on
 }
 
 TEST(WorldGuard, RemoveTakesOutOnlyTheBadParticles) {
@@ -55,7 +54,7 @@ TEST(WorldGuard, RemoveTakesOutOnlyTheBadParticles) {
   ASSERT_EQ(world.faults().size(), 1u);
   EXPECT_EQ(world.faults().front().removed, 1u);
   EXPECT_EQ(world.faults().front().particle.serial, 0u);
-  EXPECT_EQ(world.effects()[0].alive(), 2u);
+  EXPECT_EQ(world.slot_stats(0).alive, 2u);
   for (int i = 0; i < 10; ++i) world.step();
   EXPECT_EQ(world.faults().size(), 1u);
 }

@@ -1,12 +1,10 @@
-#include "effects/world/world.hpp"
+#include <plume/world.hpp>
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 #include <stdexcept>
 
-#include "core/pool_hash.hpp"
-#include "emitters/rain_block.hpp"
 
 namespace plume {
 namespace {
@@ -25,11 +23,15 @@ TEST(EffectsWorld, BuildsTheListedEffectsInOrder) {
   const World world(parse_scene(R"({"effects": [
       {"type": "particles", "name": "b", "generate": {"count": 5}},
       {"type": "particles", "name": "a", "particles": [{}, {}, {}]}]})", "w.json"));
-  ASSERT_EQ(world.effects().size(), 2u);
-  EXPECT_EQ(world.effects()[0].name(), "b");
-  EXPECT_EQ(world.effects()[0].system()->pool().alive(), 5u);
-  EXPECT_EQ(world.effects()[1].name(), "a");
-  EXPECT_EQ(world.effects()[1].system()->pool().alive(), 3u);
+  ASSERT_EQ(world.slot_count(), 2u);
+  EXPECT_EQ(world.slot_stats(0).name, "b");
+  EXPECT_EQ(world.slot_stats(0).alive, 5u);
+  EXPECT_EQ(world.slot_stats(1).name, "a");
+  EXPECT_EQ(world.slot_stats(1).alive, 3u);
+  ASSERT_EQ(world.particles().size(), 2u);
+  EXPECT_EQ(world.particles()[0].effect_name, "b");
+  EXPECT_EQ(world.particles()[0].count, 5u);
+  EXPECT_EQ(world.particles()[1].x.size(), 3u);
   EXPECT_EQ(world.steps_taken(), 0u);
   EXPECT_EQ(world.time(), 0.0);
 }
@@ -40,22 +42,7 @@ TEST(EffectsWorld, StepAdvancesEveryEffectByTheSceneStep) {
   for (int i = 0; i < 25; ++i) world.step();
   EXPECT_EQ(world.steps_taken(), 25u);
   EXPECT_NEAR(world.time(), 0.25, 1e-12);
-  for (const Effect& e : world.effects()) EXPECT_EQ(e.system()->time(), world.time());
-}
-
-TEST(EffectsWorld, MatchesAParticleSystemBuiltByHand) {
-  const Scene scene = load_scene(PLUME_SCENES_DIR "/rain.json");
-  ParticleSystem by_hand(PoolDescription{10000, ColumnGroup{}},
-                         ParticleModel{{Gravity{{0.0f, -9.81f, 0.0f}}, Drag{0.1f}}, {}, {Plane{}}, {}});
-  spawn_rain_block(by_hand.pool(), 10000);
-  World world(scene, {.threads = 2});
-  for (int i = 0; i < 60; ++i) {
-    by_hand.step(Integrator::symplectic_euler, 1.0 / 240.0);
-    world.step();
-  }
-  StateHash expected;
-  hash_pool(by_hand.pool(), expected);
-  EXPECT_EQ(world.state_hash(), expected.hex());
+  for (std::size_t s = 0; s < world.slot_count(); ++s) EXPECT_EQ(world.slot_stats(s).time, world.time());
 }
 
 TEST(EffectsWorld, RainHashIsTheSameForEveryThreadCount) {
@@ -74,9 +61,9 @@ TEST(EffectsWorld, SpringSceneHashIsTheSameForOneTwoAndFourThreads) {
 
 TEST(EffectsWorld, ArenaHasTheRequestedThreads) {
   const Scene scene = parse_scene("{}", "w.json");
-  EXPECT_EQ(World(scene, {.threads = 1}).arena().max_concurrency(), 1);
-  EXPECT_EQ(World(scene, {.threads = 3}).arena().max_concurrency(), 3);
-  EXPECT_GE(World(scene, {.threads = 0}).arena().max_concurrency(), 1);
+  EXPECT_EQ(World(scene, {.threads = 1}).threads(), 1);
+  EXPECT_EQ(World(scene, {.threads = 3}).threads(), 3);
+  EXPECT_GE(World(scene, {.threads = 0}).threads(), 1);
 }
 
 TEST(EffectsWorld, SharedAndOwnForcesBothAct) {
@@ -86,12 +73,13 @@ TEST(EffectsWorld, SharedAndOwnForcesBothAct) {
                    "forces": [{"type": "gravity", "g": [1, 0, 0]}]},
                   {"type": "particles", "particles": [{"x": [0, 10, 0]}]}]})", "w.json"));
   world.step();
-  const ParticlePool& both = world.effects()[0].system()->pool();
-  EXPECT_FLOAT_EQ(both.column(Attribute::vx)[0], 0.5f);
-  EXPECT_FLOAT_EQ(both.column(Attribute::vy)[0], -1.0f);
-  const ParticlePool& shared_only = world.effects()[1].system()->pool();
-  EXPECT_EQ(shared_only.column(Attribute::vx)[0], 0.0f);
-  EXPECT_FLOAT_EQ(shared_only.column(Attribute::vy)[0], -1.0f);
+  ASSERT_EQ(world.particles().size(), 2u);
+  const ParticleView& both = world.particles()[0];
+  EXPECT_FLOAT_EQ(both.vx[0], 0.5f);
+  EXPECT_FLOAT_EQ(both.vy[0], -1.0f);
+  const ParticleView& shared_only = world.particles()[1];
+  EXPECT_EQ(shared_only.vx[0], 0.0f);
+  EXPECT_FLOAT_EQ(shared_only.vy[0], -1.0f);
 }
 
 TEST(EffectsWorld, SharedPlaneHoldsEveryEffect) {
@@ -100,18 +88,21 @@ TEST(EffectsWorld, SharedPlaneHoldsEveryEffect) {
                   {"type": "particles", "particles": [{"x": [5, 2, 0]}], "planes": [{"point": [0, 1, 0]}]}]})",
                           "w.json"));
   for (int i = 0; i < 480; ++i) world.step();
-  EXPECT_GE(world.effects()[0].system()->pool().column(Attribute::py)[0], 0.0f);
-  EXPECT_GE(world.effects()[1].system()->pool().column(Attribute::py)[0], 1.0f);  // its own plane, higher
+  ASSERT_EQ(world.particles().size(), 2u);
+  EXPECT_GE(world.particles()[0].y[0], 0.0f);
+  EXPECT_GE(world.particles()[1].y[0], 1.0f);  // its own plane, higher
+  EXPECT_EQ(world.planes().size(), 2u);       // both drawn as grounds
 }
 
 TEST(EffectsWorld, PinnedParticleStaysPut) {
   const Scene scene = load_scene(PLUME_SCENES_DIR "/pendulum.json");
   World world(scene, {.threads = 2});
   for (int i = 0; i < 200; ++i) world.step();
-  const ParticlePool& chain = world.effects()[0].system()->pool();
-  EXPECT_EQ(chain.column(Attribute::px)[0], 0.0f);
-  EXPECT_EQ(chain.column(Attribute::py)[0], 3.0f);
-  EXPECT_LT(chain.column(Attribute::py)[5], 3.0f);  // the free end fell
+  const ParticleView& chain = world.particles()[0];
+  EXPECT_EQ(chain.x[0], 0.0f);
+  EXPECT_EQ(chain.y[0], 3.0f);
+  EXPECT_LT(chain.y[5], 3.0f);  // the free end fell
+  EXPECT_FALSE(chain.springs.empty());  // a chain of springs, drawn as lines
 }
 
 TEST(EffectsWorld, RejectsImpossibleOptions) {
@@ -119,8 +110,7 @@ TEST(EffectsWorld, RejectsImpossibleOptions) {
   EXPECT_THROW(World(scene, {.threads = -1}), std::invalid_argument);
   EXPECT_THROW(World(scene, {.threads = kMaxThreads + 1}), std::invalid_argument);
   Scene zero_dt = scene;
-  zero_dt.dt = 0.0;
-  EXPECT_THROW(World(zero_dt, {}), std::invalid_argument);
+  EXPECT_THROW(zero_dt.set_dt(0.0), std::invalid_argument);
 }
 
 }  // namespace

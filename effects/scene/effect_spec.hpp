@@ -37,7 +37,7 @@ struct FireworksEffect {
 
 using EffectKind = std::variant<ParticlesEffect, EmitterEffect, FireworksEffect, ClothEffect, JelloEffect>;
 
-struct EffectDescription {
+struct EffectSpec {
   std::string name;  // unique in its scene: letters, digits, '_', '-', '.'
   std::string type;  // "particles", "smoke", "fire", "snow", "fireworks", "cloth", "jello"
   EffectPlacement placement;  // presets: all of it; cloth and jello: position and velocity
@@ -49,6 +49,6 @@ EmitterEffectParameters preset_defaults(EmitterPreset preset);
 
 // Reads entry `index` of "effects". "type" is required; "name" defaults to
 // "<type><index>", e.g. "smoke0".
-EffectDescription parse_effect(const JsonNode& node, std::size_t index);
+EffectSpec parse_effect(const JsonNode& node, std::size_t index);
 
 }  // namespace plume

@@ -1,36 +1,7 @@
 #pragma once
-// World: a scene's effects, built and stepped together on the host's threads, with the
-// controls a game loop needs.
-//
-//   plume::World world(plume::load_scene("campfire.json"), {.threads = 2});
-//   world.prepare("fireworks");                      // build its instances now, not mid-game
-//   while (running) {
-//     world.set_view(camera, 16.0f / 9.0f);          // culling follows the player's camera
-//     if (launch) shells = world.trigger("fireworks", {0, 0, 0}, {.duration = 3.0});
-//     world.move(torch, torch_position, torch_velocity);
-//     world.advance(frame_dt);   // fixed steps of the scene's dt, leftover time carried over
-//     for (const plume::WorldEvent& e : world.events()) play_sound(e);
-//     draw(world.particles(), world.interpolation());  // valid until the next advance
-//   }
-//
-// The World runs every step inside one tbb::task_arena, its own of the requested size or the
-// host's; it calls no host code, so nothing of the host's runs on worker threads. Results do
-// not depend on the thread count: each effect's step is bit-identical at any count, and
-// everything between effects (budget, events, triggers) runs serially in slot order.
-//
-// Effects live in slots: the scene's effects first, in scene order, then the instances of
-// each effect that is triggered (a preset by type, or a scene effect by name as a template),
-// built the first time it is triggered or prepared and reused from then on, so that after
-// warm-up triggering, stepping, bursting and dying allocate nothing. A handle names a slot
-// and its generation; handles to finished effects are rejected.
-//
-// After each effect's step a numerical guard scans its particles for a state that is not
-// finite or has run away; the scene's FaultPolicy stops the effect or removes them, and the
-// fault is kept in faults() with its likely cause.
-//
-// Only effects that matter are simulated: with a view set, an effect whose sphere (its
-// rules' radius about the emitter) is off-screen or too far is paused or stepped at a lower
-// rate, as its CullPolicy says; a particle budget caps what all effects spawn together.
+// WorldImpl: what the public World (include/plume/world.hpp, which says what a World does)
+// holds behind its pointer: the slots of effects, their rules and generations, the
+// templates of triggered effects, the events, faults and views of the last step.
 #include <tbb/task_arena.h>
 
 #include <cstddef>
@@ -41,30 +12,33 @@
 #include <string_view>
 #include <vector>
 
+#include <plume/effect_handle.hpp>
+#include <plume/effect_rules.hpp>
+#include <plume/effect_stats.hpp>
+#include <plume/numerical_fault.hpp>
+#include <plume/particle_view.hpp>
+#include <plume/plane_view.hpp>
+#include <plume/trigger_overrides.hpp>
+#include <plume/world_event.hpp>
+#include <plume/world_options.hpp>
+
 #include "core/forces/force_field.hpp"
 #include "core/integrator.hpp"
 #include "core/plane_collider.hpp"
-#include "plume/camera.hpp"
 #include "effects/world/effect.hpp"
-#include "plume/effect_handle.hpp"
-#include "plume/effect_rules.hpp"
 #include "effects/world/fault_policy.hpp"
-#include "plume/particle_view.hpp"
-#include "effects/scene/scene.hpp"
-#include "plume/trigger_overrides.hpp"
-#include "plume/world_event.hpp"
-#include "plume/world_options.hpp"
+#include "effects/scene/scene_data.hpp"
 
 namespace plume {
 
-class World {
+class WorldImpl {
  public:
   // Builds the effects the scene lists, in its order. Throws std::invalid_argument for bad
   // options (threads outside [0, kMaxThreads], both threads and an arena, a step cap below 1,
   // rules out of range) or a dt that is not a positive finite number.
-  explicit World(Scene scene, WorldOptions options = {});
-  World(const World&) = delete;
-  World& operator=(const World&) = delete;
+  WorldImpl(SceneData scene, WorldOptions options);
+  WorldImpl(const WorldImpl&) = delete;
+  WorldImpl& operator=(const WorldImpl&) = delete;
 
   // One fixed step of the scene's dt, with the scene's integrator, for every effect; the
   // events are this step's.
@@ -87,13 +61,17 @@ class World {
   // Makes `description` an effect to trigger by its name, instances built now: a preset
   // with parameters of the host's own (describe_effect, then change what differs). Throws
   // std::invalid_argument when an effect of that name is prepared already.
-  void prepare(EffectDescription description);
+  void prepare(EffectSpec description);
   // The scene effect of this name, or a null handle.
   [[nodiscard]] EffectHandle find(std::string_view name) const noexcept;
   // Whether the handle names an effect that has not finished.
   [[nodiscard]] bool valid(EffectHandle handle) const noexcept;
   // The effect, or null for a stale or null handle.
   [[nodiscard]] const Effect* effect(EffectHandle handle) const noexcept;
+  [[nodiscard]] std::optional<EffectStats> stats(EffectHandle handle) const noexcept;
+  [[nodiscard]] EffectStats slot_stats(std::size_t slot) const;
+  [[nodiscard]] std::optional<EffectEnergy> energy(EffectHandle handle) const;
+  [[nodiscard]] std::span<const PlaneView> planes() const noexcept { return planes_view_; }
   // Stops the effect emitting; its particles live out their lives. False for a stale handle.
   bool stop(EffectHandle handle) noexcept;
   // Moves the effect's emitter to `position`, moving on at `velocity`. False for a stale
@@ -130,7 +108,7 @@ class World {
   [[nodiscard]] const Camera& camera() const noexcept { return camera_; }
   // Every slot's effect, in slot order; idle instance slots hold no particles.
   [[nodiscard]] std::span<const Effect> effects() const noexcept { return effects_; }
-  [[nodiscard]] const tbb::task_arena& arena() const noexcept { return *arena_; }
+  [[nodiscard]] tbb::task_arena& arena() const noexcept { return *arena_; }
   // Time owed by advance() that is not yet stepped (less than dt), and time dropped.
   [[nodiscard]] double pending_time() const noexcept { return pending_; }
   [[nodiscard]] double dropped_time() const noexcept { return dropped_; }
@@ -148,11 +126,14 @@ class World {
     std::uint32_t generation = 1;
     bool in_use = true;
     bool culled = false;
+    // Per layer, its springs' ends as index pairs for ParticleView::springs (fixed sets only:
+    // their particles never move between slots).
+    std::vector<std::vector<std::uint32_t>> spring_ends{};
   };
   // An effect that is triggered: where its instances' slots are.
   struct Template {
     std::string name;
-    EffectDescription description;
+    EffectSpec description;
     std::size_t first_slot = 0;
     std::size_t slots = 0;
     std::uint64_t triggered = 0;
@@ -165,11 +146,14 @@ class World {
   void update_culling() noexcept;
   void update_views();
   void reserve_views();
+  void add_planes(const Effect& effect);
+  void add_slot(Effect effect, Slot slot);
+  [[nodiscard]] EffectHandle handle_of(std::size_t slot) const noexcept;
   void begin_events() noexcept;
   [[nodiscard]] EffectRules rules_for(std::string_view name, std::string_view type) const;
   [[nodiscard]] std::optional<std::size_t> slot_of(EffectHandle handle) const noexcept;
   Template& template_for(std::string_view effect);
-  Template& add_template(EffectDescription description);
+  Template& add_template(EffectSpec description);
 
   double dt_;
   double fps_;
@@ -178,7 +162,7 @@ class World {
   std::uint64_t seed_;
   std::vector<ForceField> forces_;
   std::vector<Plane> planes_;
-  std::vector<EffectDescription> scene_effects_;
+  std::vector<EffectSpec> scene_effects_;
   WorldOptions options_;
   std::optional<tbb::task_arena> own_arena_;
   tbb::task_arena* arena_;
@@ -191,6 +175,7 @@ class World {
   std::size_t events_seen_ = 0;  // events_[0, events_seen_) were handed out by the last step
   std::uint64_t events_dropped_ = 0;
   std::vector<ParticleView> views_;
+  std::vector<PlaneView> planes_view_;
   std::optional<Camera> view_;
   float view_aspect_ = 1.0f;
   std::size_t steps_taken_ = 0;

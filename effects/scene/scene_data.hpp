@@ -18,12 +18,12 @@
 #include "core/integrator.hpp"
 #include "core/plane_collider.hpp"
 #include "plume/camera.hpp"
-#include "effects/scene/effect_description.hpp"
+#include "effects/scene/effect_spec.hpp"
 #include "effects/world/fault_policy.hpp"
 
 namespace plume {
 
-struct Scene {
+struct SceneData {
   double dt = 1.0 / 240.0;  // seconds per step, finite and > 0
   double fps = 60.0;        // frames per second a renderer or game loop advances by
   Integrator integrator = Integrator::symplectic_euler;
@@ -36,21 +36,21 @@ struct Scene {
   std::vector<ForceField> forces;
   std::vector<Plane> planes;
   FaultPolicy guard;  // what the numerical guard does with a particle gone bad
-  std::vector<EffectDescription> effects;  // names unique
+  std::vector<EffectSpec> effects;  // names unique
 };
 
 // Reads a scene from JSON text; `source_name` names it in error messages.
-Scene parse_scene(std::string_view text, std::string_view source_name);
+SceneData parse_scene_data(std::string_view text, std::string_view source_name);
 
 // An effect of `type` with every parameter at its default, for a scene made in code:
-//   Scene scene;  // every setting at its default too
-//   scene.effects.push_back(describe_effect("smoke", "chimney"));
+//   SceneData scene;  // every setting at its default too
+//   scene.effects.push_back(describe_effect_spec("smoke", "chimney"));
 // An empty name gives "<type>0". Throws SceneError for an unknown type or a bad name, and
 // for "particles", which needs a source no default gives.
-EffectDescription describe_effect(std::string_view type, std::string_view name = {});
+EffectSpec describe_effect_spec(std::string_view type, std::string_view name = {});
 
 // Reads a scene file. An unreadable file throws SceneError
 // `cannot read scene file "x.json": No such file or directory`.
-Scene load_scene(const std::filesystem::path& path);
+SceneData load_scene_data(const std::filesystem::path& path);
 
 }  // namespace plume

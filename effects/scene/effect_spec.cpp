@@ -1,4 +1,4 @@
-#include "effects/scene/effect_description.hpp"
+#include "effects/scene/effect_spec.hpp"
 
 #include <algorithm>
 #include <array>
@@ -93,11 +93,11 @@ EmitterEffectParameters preset_defaults(EmitterPreset preset) {
   return smoke_defaults();
 }
 
-EffectDescription parse_effect(const JsonNode& node, std::size_t index) {
+EffectSpec parse_effect(const JsonNode& node, std::size_t index) {
   const JsonObject o = node.object();
   const JsonNode type = o.at("type");
   const EffectType& kind = choose(type, "effect type", kEffectTypes);
-  EffectDescription effect{type.string() + std::to_string(index), type.string(),
+  EffectSpec effect{type.string() + std::to_string(index), type.string(),
                            parse_placement(o, kind.placed), kind.parse(o)};
   if (const auto name = o.find("name")) {
     effect.name = name->string();

@@ -1,0 +1,12 @@
+#pragma once
+// Between the public API's plain Float3 and the Eigen vectors Plume computes with.
+#include <plume/float3.hpp>
+
+#include "core/vec3.hpp"
+
+namespace plume {
+
+inline Vec3f to_vec3f(const Float3& v) { return {v.x, v.y, v.z}; }
+inline Float3 to_float3(const Vec3f& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace plume
