@@ -7,10 +7,10 @@
 // derivative() runs the lecture's three phases, each a loop over blocks run by the
 // Executor: clear the force accumulators; accumulate every force; gather v and f/m into
 // the derivative. Inside a chunk (SerialExecutor) the phases stream a few tens of KiB that
-// stay in cache; over a whole pool (ParallelExecutor) each phase is a tbb::parallel_for,
-// and the barrier between phases is what lets springs read every particle's position.
+// stay in cache; over a whole pool (ParallelExecutor) each phase is a parallel_blocks loop
+// (core/parallel.hpp), and the barrier between phases is what lets springs read every
+// particle's position.
 #include <algorithm>
-#include <chrono>
 #include <cstddef>
 
 #include "core/column_algebra.hpp"
@@ -19,6 +19,7 @@
 #include "core/particle_block.hpp"
 #include "core/particle_span.hpp"
 #include "systems/particle_model.hpp"
+#include "systems/phase_timer.hpp"
 
 namespace plume {
 
@@ -84,26 +85,23 @@ class ParticleOde {
       for (float* c : {f[0], f[1], f[2]}) std::fill(c + b, c + e, 0.0f);
     });
     // Phase 2: accumulate, field after field on each block while it is in cache.
-    using Clock = std::chrono::steady_clock;
-    const Clock::time_point started = scratch_.force_seconds ? Clock::now() : Clock::time_point{};
-    Executor::blocks(n, kForceGrain, [&](std::size_t b, std::size_t e) {
-      ParticleBlock block{e - b,
-                          current_.x + b, current_.y + b, current_.z + b,
-                          current_.vx + b, current_.vy + b, current_.vz + b,
-                          scratch_.mass + b, f[0] + b, f[1] + b, f[2] + b,
-                          scratch_.age ? scratch_.age + b : nullptr};
-      for (const ForceField& force : model_.forces) accumulate(force, block, t_);
-    });
-    if (!model_.springs.empty()) {
-      const float* const x[3] = {current_.x, current_.y, current_.z};
-      const float* const v[3] = {current_.vx, current_.vy, current_.vz};
-      Executor::blocks(n, kSpringGrain, [&](std::size_t b, std::size_t e) {
-        model_.springs.accumulate(b, e, x, v, f);
+    timed(scratch_.force_seconds, [&] {
+      Executor::blocks(n, kForceGrain, [&](std::size_t b, std::size_t e) {
+        ParticleBlock block{e - b,
+                            current_.x + b, current_.y + b, current_.z + b,
+                            current_.vx + b, current_.vy + b, current_.vz + b,
+                            scratch_.mass + b, f[0] + b, f[1] + b, f[2] + b,
+                            scratch_.age ? scratch_.age + b : nullptr};
+        for (const ForceField& force : model_.forces) accumulate(force, block, t_);
       });
-    }
-    if (scratch_.force_seconds) {
-      *scratch_.force_seconds += std::chrono::duration<double>(Clock::now() - started).count();
-    }
+      if (!model_.springs.empty()) {
+        const float* const x[3] = {current_.x, current_.y, current_.z};
+        const float* const v[3] = {current_.vx, current_.vy, current_.vz};
+        Executor::blocks(n, kSpringGrain, [&](std::size_t b, std::size_t e) {
+          model_.springs.accumulate(b, e, x, v, f);
+        });
+      }
+    });
   }
 
   // Phase 3 of derivative(): gather dx/dt = v and dv/dt = f/m (a pinned particle has 1/m = 0).
