@@ -5,6 +5,7 @@
 
 #include "core/parallel.hpp"
 #include "core/particle_block.hpp"
+#include "systems/phase_timer.hpp"
 #include "systems/velocity_damping.hpp"
 
 namespace plume {
@@ -116,7 +117,21 @@ void SpringImplicitEuler::accumulate_forces(const ParticleModel& model, const Pa
 }
 
 void SpringImplicitEuler::step(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass,
-                               const float* mass, double t, double h) {
+                               const float* mass, double t, double h, double* seconds) {
+  timed(seconds, [&] { assemble(model, state, inverse_mass, mass, t, h); });
+  timed(seconds, [&] { solve(); });
+  timed(seconds, [&] { apply(state, h); });
+}
+
+// The system (M - h df/dv - h^2 df/dx) dv = h (f0 + h df/dx v0) over the free particles,
+// one particle's three rows per task: each row gathers its own springs, so no two tasks
+// write the same value. As df_a/dx_b = -df_a/dx_a, each spring adds its coupling
+// C = h df_a/dv_a + h^2 df_a/dx_a to the block of a free neighbour b and takes it off the
+// diagonal block (a pinned neighbour's column has left the system), and adds
+// h^2 df_a/dx_a (v_a - v_b) to the right-hand side. The inverse diagonal blocks are the
+// preconditioner.
+void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass,
+                                   const float* mass, double t, double h) {
   const std::size_t n = state.n;
   const SpringSet& springs = model.springs;
   bool repin = pinned_.size() != n;
@@ -156,7 +171,10 @@ void SpringImplicitEuler::step(const ParticleModel& model, const ParticleSpan& s
       rhs_.segment<3>(static_cast<Eigen::Index>(3 * f)) = rhs;
     }
   });
+}
 
+// Block-Jacobi preconditioned conjugate gradient for dv, warm-started from the last step's.
+void SpringImplicitEuler::solve() {
   // The residual is a momentum, about M times the velocity error. Solve to a velocity error
   // of ~10 um/s (at 60 Hz 0.17 um a step, below what float positions near 2 m resolve), or
   // to a relative 1e-6 when the right-hand side is large; a near-zero right-hand side (a cloth
@@ -167,8 +185,11 @@ void SpringImplicitEuler::step(const ParticleModel& model, const ParticleSpan& s
       solver_.solve(system_, block_inverse_, rhs_, dv_, tolerance, kMaxIterations);
   iterations_ = solved.iterations;
   residual_ = solved.relative_residual;
+}
 
-  parallel_blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+// v1 = v0 + dv (pinned particles keep theirs), then x1 = x0 + h v1.
+void SpringImplicitEuler::apply(const ParticleSpan& state, double h) const {
+  parallel_blocks(state.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       if (const std::int32_t f = unknown_of_[i]; f >= 0) {
         state.vx[i] += static_cast<float>(dv_[3 * f]);

@@ -20,6 +20,10 @@
 // (block_conjugate_gradient.hpp), warm-started from the previous step's dv. After the first
 // step (or a change of pinning) a step allocates nothing, and its result does not depend
 // on the thread count.
+//
+// A step reads as its three phases: assemble (the pattern when the pinning changed, the
+// forces, then the block rows of the system and its right-hand side), solve (the block
+// conjugate gradient for dv) and apply (v += dv, then x += h v).
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
 #include <cstddef>
@@ -36,15 +40,23 @@ namespace plume {
 class SpringImplicitEuler {
  public:
   // Advances `state` (positions and velocities of every particle the springs index) by h.
-  // `mass` holds 1/inverse_mass, 0 where pinned.
+  // `mass` holds 1/inverse_mass, 0 where pinned. With `seconds` given, each phase adds the
+  // seconds it took to *seconds (systems/phase_timer.hpp); without, no clock is read.
   void step(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass, const float* mass,
-            double t, double h);
+            double t, double h, double* seconds = nullptr);
 
   // Conjugate-gradient iterations and relative residual of the last step's solve.
   [[nodiscard]] int last_iterations() const noexcept { return iterations_; }
   [[nodiscard]] double last_residual() const noexcept { return residual_; }
 
  private:
+  // The phases of step(), in order.
+  void assemble(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass, const float* mass,
+                double t, double h);
+  void solve();
+  void apply(const ParticleSpan& state, double h) const;
+
+  // Parts of assemble().
   void build_pattern(const SpringSet& springs, const float* inverse_mass, std::size_t n);
   void accumulate_forces(const ParticleModel& model, const ParticleSpan& state, const float* mass, double t);
 
