@@ -3,7 +3,6 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -12,21 +11,16 @@
 #include "systems/particle_euler.hpp"
 #include "systems/particle_implicit_euler.hpp"
 #include "systems/particle_ode.hpp"
+#include "systems/phase_timer.hpp"
 #include "systems/spring_implicit_euler.hpp"
 #include "systems/velocity_damping.hpp"
 
 namespace plume {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 // A chunk is stepped a tile at a time, so that what one pass of the step leaves for the next
 // (state, inverse mass, mass, contacts, forces: 13 KiB for Euler) stays in L1 between passes.
 constexpr std::size_t kTile = 256;
-
-double seconds_between(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
 
 void check_look(const AttributesOverLife& look, const ParticlePool& pool) {
   if (look.flicker.amount > 0.0f && look.alpha.empty()) {
@@ -106,30 +100,43 @@ void ParticleSystem::keep_deaths(bool keep) {
   if (keep) deaths_.reserve(pool_.capacity());
 }
 
+// A run of particles: its first index in the pool, its state and its inverse masses.
+struct ParticleSystem::Run {
+  std::size_t begin;
+  ParticleSpan particles;
+  const float* inverse_mass;
+};
+
 template <class Executor>
 void ParticleSystem::advance_range(Integrator method, double h, std::size_t begin, std::size_t end,
                                    Scratch& s) {
   const std::size_t n = end - begin;
+  s.reserve(n, model_.planes.size());
+  const Run run{begin,
+                ParticleSpan{pool_.alive(),
+                             pool_.column(Attribute::px), pool_.column(Attribute::py),
+                             pool_.column(Attribute::pz), pool_.column(Attribute::vx),
+                             pool_.column(Attribute::vy), pool_.column(Attribute::vz)}
+                    .subspan(begin, n),
+                pool_.column(Attribute::inverse_mass) + begin};
+  // Classifying contacts counts as collision work, as the projection after the step does.
+  timed(sink(s.timings.collide), [&] { classify<Executor>(run, s); });
+  integrate<Executor>(method, h, run, s);
+  timed(sink(s.timings.collide), [&] { collide<Executor>(run, s); });
+  timed(sink(s.timings.age), [&] { age<Executor>(h, run, s); });
+}
+
+// Before the step: the masses the fields scale by (0 for pinned particles), and where each
+// particle stands against each plane.
+template <class Executor>
+void ParticleSystem::classify(const Run& run, Scratch& s) {
+  const ParticleSpan& particles = run.particles;
   const std::size_t planes = model_.planes.size();
-  s.reserve(n, planes);
-  const ParticleSpan particles = ParticleSpan{pool_.alive(),
-                                              pool_.column(Attribute::px), pool_.column(Attribute::py),
-                                              pool_.column(Attribute::pz), pool_.column(Attribute::vx),
-                                              pool_.column(Attribute::vy), pool_.column(Attribute::vz)}
-                                     .subspan(begin, n);
-  const float* inverse_mass = pool_.column(Attribute::inverse_mass) + begin;
-  const bool ages = pool_.has(Attribute::age);
   // Rough planes hold resting particles where the step began (static friction).
   const bool hold = std::any_of(model_.planes.begin(), model_.planes.end(),
                                 [](const Plane& p) { return p.friction > 0.0f; });
-  const bool timed = measuring_;
-  const auto now = [timed] { return timed ? Clock::now() : Clock::time_point{}; };
-
-  // Before the step: the masses the fields scale by (0 for pinned particles), and where each
-  // particle stands against each plane.
-  const Clock::time_point started = now();
-  Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) s.mass[i] = inverse_mass[i] > 0.0f ? 1.0f / inverse_mass[i] : 0.0f;
+  Executor::blocks(particles.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) s.mass[i] = run.inverse_mass[i] > 0.0f ? 1.0f / run.inverse_mass[i] : 0.0f;
     for (std::size_t p = 0; p < planes; ++p) {
       classify_contacts(model_.planes[p], particles.subspan(b, e - b), s.contact[p].data() + b);
     }
@@ -139,62 +146,68 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
       std::copy(particles.z + b, particles.z + e, s.start_z.data() + b);
     }
   });
-  const Clock::time_point classified = now();
+}
 
+// The step itself. integrate counts the solver's own arithmetic: the force evaluations time
+// themselves into forces, so their share comes off integrate's.
+template <class Executor>
+void ParticleSystem::integrate(Integrator method, double h, const Run& run, Scratch& s) {
+  double* const seconds = sink(s.timings.integrate);
+  if (method == Integrator::implicit_euler && !model_.springs.empty()) {
+    // Springs are only stepped pool-wide, so here the run is the whole pool. The solver times
+    // its own phases (assemble, solve, apply), all of them solver arithmetic.
+    if (!implicit_) implicit_ = std::make_unique<SpringImplicitEuler>();
+    implicit_->step(model_, run.particles, run.inverse_mass, s.mass.data(), time_, h, seconds);
+    return;
+  }
   const double forces_before = s.timings.forces;
-  ParticleOde<Executor> ode(model_, particles, inverse_mass,
+  ParticleOde<Executor> ode(model_, run.particles, run.inverse_mass,
                             ForceScratch{s.mass.data(),
                                          {s.fx.data(), s.fy.data(), s.fz.data()},
-                                         ages ? pool_.column(Attribute::age) + begin : nullptr,
-                                         timed ? &s.timings.forces : nullptr},
+                                         pool_.has(Attribute::age) ? pool_.column(Attribute::age) + run.begin : nullptr,
+                                         sink(s.timings.forces)},
                             time_);
-  // The Euler methods skip writing dx/dt: their update reads it where the gather makes it.
-  if (method == Integrator::euler || method == Integrator::symplectic_euler) {
-    fused_particle_euler_step(ode, method == Integrator::symplectic_euler, h);
-  } else if (method != Integrator::implicit_euler) {
-    plume::step(method, ode, h, s.workspace);
-  } else if (model_.springs.empty()) {
-    particle_implicit_euler_step<Executor>(ode, inverse_mass, velocity_damping(model_.forces), h, s.workspace);
-  } else {
-    // Springs are only stepped pool-wide, so here the range is the whole pool.
-    if (!implicit_) implicit_ = std::make_unique<SpringImplicitEuler>();
-    implicit_->step(model_, particles, inverse_mass, s.mass.data(), time_, h);
-  }
-  const Clock::time_point integrated = now();
+  timed(seconds, [&] {
+    // The Euler methods skip writing dx/dt: their update reads it where the gather makes it.
+    if (method == Integrator::euler || method == Integrator::symplectic_euler) {
+      fused_particle_euler_step(ode, method == Integrator::symplectic_euler, h);
+    } else if (method != Integrator::implicit_euler) {
+      plume::step(method, ode, h, s.workspace);
+    } else {
+      particle_implicit_euler_step<Executor>(ode, run.inverse_mass, velocity_damping(model_.forces), h, s.workspace);
+    }
+  });
+  if (seconds) *seconds -= s.timings.forces - forces_before;
+}
 
-  // After the step: the lecture's post-step collision projection.
-  if (planes != 0) {
-    Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
-      for (std::size_t p = 0; p < planes; ++p) {
-        collide(model_.planes[p], s.contact[p].data() + b, particles.subspan(b, e - b),
-                StepStart{s.start_x.data() + b, s.start_y.data() + b, s.start_z.data() + b});
-      }
-    });
-  }
-  const Clock::time_point collided = now();
+// After the step: the lecture's post-step collision projection.
+template <class Executor>
+void ParticleSystem::collide(const Run& run, Scratch& s) {
+  const std::size_t planes = model_.planes.size();
+  if (planes == 0) return;
+  Executor::blocks(run.particles.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t p = 0; p < planes; ++p) {
+      plume::collide(model_.planes[p], s.contact[p].data() + b, run.particles.subspan(b, e - b),
+                     StepStart{s.start_x.data() + b, s.start_y.data() + b, s.start_z.data() + b});
+    }
+  });
+}
 
-  // Then life: age, mark the dying, and look the part.
-  if (ages) {
-    const float step = static_cast<float>(h);
-    Executor::blocks(n, kStreamGrain, [&](std::size_t b, std::size_t e) {
-      const LifeColumns life = life_columns(pool_, begin + b, e - b);
-      age_particles(life, step, s.normalised_age.data() + b);
-      apply_attributes_over_life(model_.look, life, s.normalised_age.data() + b);
-    });
-  }
-
-  if (timed) {
-    const Clock::time_point aged = Clock::now();
-    const double forces = s.timings.forces - forces_before;
-    s.timings.collide += seconds_between(started, classified) + seconds_between(integrated, collided);
-    s.timings.integrate += seconds_between(classified, integrated) - forces;
-    s.timings.age += seconds_between(collided, aged);
-  }
+// Then life: age, mark the dying, and look the part.
+template <class Executor>
+void ParticleSystem::age(double h, const Run& run, Scratch& s) {
+  if (!pool_.has(Attribute::age)) return;
+  const float step = static_cast<float>(h);
+  Executor::blocks(run.particles.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+    const LifeColumns life = life_columns(pool_, run.begin + b, e - b);
+    age_particles(life, step, s.normalised_age.data() + b);
+    apply_attributes_over_life(model_.look, life, s.normalised_age.data() + b);
+  });
 }
 
 // Serial, in index order: deaths are recorded and survivors packed the same way whatever
 // the threads did.
-void ParticleSystem::remove_dead() {
+void ParticleSystem::compact() {
   const std::size_t n = pool_.alive();
   if (keep_deaths_) {
     deaths_.clear();
@@ -221,9 +234,9 @@ void ParticleSystem::step(Integrator method, double h) {
   if (model_.springs.empty()) {
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     // One chunk per task: a chunk's whole step is tens of microseconds of work.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    parallel_blocks(chunks, 1, [&](std::size_t first, std::size_t last) {
       Scratch& scratch = chunk_scratch_->per_thread.local();
-      for (std::size_t c = r.begin(); c != r.end(); ++c) {
+      for (std::size_t c = first; c != last; ++c) {
         const std::size_t end = std::min(n, (c + 1) * kChunk);
         for (std::size_t tile = c * kChunk; tile < end; tile += kTile) {
           advance_range<SerialExecutor>(method, h, tile, std::min(end, tile + kTile), scratch);
@@ -233,11 +246,7 @@ void ParticleSystem::step(Integrator method, double h) {
   } else {
     advance_range<ParallelExecutor>(method, h, 0, n, *pool_scratch_);
   }
-  if (pool_.has(Attribute::age)) {
-    const Clock::time_point started = measuring_ ? Clock::now() : Clock::time_point{};
-    remove_dead();
-    if (measuring_) timings_.compact += seconds_between(started, Clock::now());
-  }
+  if (pool_.has(Attribute::age)) timed(sink(timings_.compact), [&] { compact(); });
   if (measuring_) {
     for (Scratch& scratch : chunk_scratch_->per_thread) {
       timings_ += scratch.timings;

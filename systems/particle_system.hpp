@@ -23,6 +23,12 @@
 // no races), and takes its look for its age (systems/attributes_over_life.hpp). After the
 // pass, serially: the dying are recorded in index order if deaths are kept (for sub-emitters)
 // and compacted away (ParticlePool::compact), so the survivors' order never depends on threads.
+//
+// So a step reads as its phases, each a function of its own and timed by timed()
+// (systems/phase_timer.hpp) into its StepTimings field while measuring: classify, integrate,
+// collide and age over each range of particles (advance_range), then compact over the pool.
+// The phase before them all, emit, belongs to the effect that owns the system: it spawns into
+// pool() between steps and times that itself.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -83,10 +89,27 @@ class ParticleSystem {
  private:
   struct Scratch;
   struct ChunkScratches;
+  struct Run;  // the particles [begin, end) one advance_range call steps
 
+  // The step over particles [begin, end): its phases below, in order.
   template <class Executor>
   void advance_range(Integrator method, double h, std::size_t begin, std::size_t end, Scratch& scratch);
-  void remove_dead();
+  // The masses the fields scale by, and where each particle stands against each plane.
+  template <class Executor>
+  void classify(const Run& run, Scratch& scratch);
+  // The integrator's step; it times itself (the force evaluations inside time themselves).
+  template <class Executor>
+  void integrate(Integrator method, double h, const Run& run, Scratch& scratch);
+  // The post-step projection out of the planes.
+  template <class Executor>
+  void collide(const Run& run, Scratch& scratch);
+  // Ageing, kill marks and the look for the age.
+  template <class Executor>
+  void age(double h, const Run& run, Scratch& scratch);
+  // After every range, serially: record the dying and pack the survivors.
+  void compact();
+  // Where a phase adds its seconds: the field while measuring, nowhere otherwise.
+  [[nodiscard]] double* sink(double& field) const noexcept { return measuring_ ? &field : nullptr; }
 
   ParticlePool pool_;
   ParticleModel model_;
