@@ -8,6 +8,7 @@ add_library(plume_effects
   presets/jello_effect.cpp
   presets/particles_effect.cpp
   presets/preset_catalogue.cpp
+  presets/shared_forces.cpp
   presets/smoke_preset.cpp
   presets/snow_preset.cpp
   scene/closest_match.cpp

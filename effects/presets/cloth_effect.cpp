@@ -48,7 +48,8 @@ constexpr std::array kParameters = {
     parameter<&P::pinned_corners, corners>("pinned_corners",
                                            "corners held still: top_left, top_right, bottom_left, bottom_right"),
     parameter<&P::pinned, particle_indices>("pinned", "more particles held still, by index row * width + column"),
-    parameter<&P::gravity, &JsonNode::vec3>("gravity", "acceleration g, m/s^2: f = m g"),
+    parameter<&P::gravity, &JsonNode::vec3>(
+        "gravity", "acceleration g, m/s^2: f = m g; a gravity in the scene's forces replaces it"),
     parameter<&P::drag, &JsonNode::non_negative_real>("drag", "k of air drag f = -k v, N s/m"),
 };
 

@@ -2,7 +2,8 @@
 // The "cloth" effect: a spring-mass cloth (systems/cloth.hpp) of width x height particles
 // `spacing` apart, its top-left particle at the entry's "position", its rows along
 // "across" and its columns along "down", every free particle starting at "velocity". It
-// falls under `gravity` and the scene's forces, loses speed to `drag` (f = -k v), collides
+// falls under the scene's forces and its own `gravity` (where the scene lists none:
+// shared_forces.hpp), loses speed to `drag` (f = -k v), collides
 // with the scene's planes, and hangs from its pinned particles:
 //   {"type": "cloth", "name": "banner", "position": [-1, 3, 0], "width": 24, "height": 16,
 //    "pinned_corners": ["top_left", "top_right"], "stretch": {"ks": 5000, "kd": 1}}
@@ -46,7 +47,7 @@ std::span<const PresetParameter<ClothParameters>> cloth_parameters();
 ClothEffect parse_cloth_effect(const JsonObject& o);
 
 // The cloth's particle system, spawned at the placement: the scene's forces, then gravity
-// and drag; the scene's planes.
+// (unless the scene's include one) and drag; the scene's planes.
 ParticleSystem build_cloth_system(const ClothEffect& effect, const EffectPlacement& placement,
                                   std::span<const ForceField> shared_forces, std::span<const Plane> shared_planes);
 

@@ -24,6 +24,21 @@ std::uint64_t trigger_seed(std::uint64_t scene_seed, std::string_view name, std:
   return random_bits(scene_seed, name_key(name), 2 + n);
 }
 
+GravitySources gravity_sources(const EffectDescription& d, std::span<const ForceField> shared_forces) {
+  struct OwnGravity {
+    GravitySources operator()(const ParticlesEffect& e) const { return {0, gravity_count(e.forces), false}; }
+    GravitySources operator()(const ClothEffect& e) const { return preset(e.parameters.gravity); }
+    GravitySources operator()(const JelloEffect& e) const { return preset(e.parameters.gravity); }
+    GravitySources operator()(const EmitterEffect& e) const { return preset(e.parameters.gravity); }
+    GravitySources operator()(const FireworksEffect& e) const { return preset(e.parameters.gravity); }
+    // A zero gravity is none: the presets add no field for it.
+    static GravitySources preset(const Vec3f& g) { return {0, g != Vec3f::Zero() ? 1u : 0u, true}; }
+  };
+  GravitySources sources = std::visit(OwnGravity{}, d.kind);
+  sources.scene = gravity_count(shared_forces);
+  return sources;
+}
+
 Effect build_effect(const EffectDescription& d, const SceneContext& scene) {
   const std::uint64_t seed = random_bits(scene.seed, name_key(d.name), 0);
   const BlueprintContext context{scene.forces, scene.planes, scene.dt,

@@ -9,6 +9,7 @@
 #include "core/plane_collider.hpp"
 #include "effects/world/effect.hpp"
 #include "effects/scene/effect_description.hpp"
+#include "effects/presets/shared_forces.hpp"
 
 namespace plume {
 
@@ -22,6 +23,10 @@ struct SceneContext {
 // The effect's random numbers are keyed by the scene's seed and the effect's name, so an
 // effect draws the same particles whatever other effects the scene lists.
 Effect build_effect(const EffectDescription& description, const SceneContext& scene);
+
+// Where the gravities acting on the effect come from, for `plume check`'s warnings: the
+// scene's, and the effect's own (a preset's non-zero "gravity", or a particles effect's list).
+GravitySources gravity_sources(const EffectDescription& description, std::span<const ForceField> shared_forces);
 
 // The random stream of the n-th trigger (from 0) of the effect `name`: keyed like
 // build_effect's, so a triggered instance draws the same particles whatever else runs.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "effects/presets/shared_forces.hpp"
 #include "emitters/pool_capacity.hpp"
 
 namespace plume {
@@ -28,7 +29,7 @@ constexpr std::array kParameters = {
     parameter<&P::size_over_life, non_negative_life_curve>("size_over_life", "diameter curve [[age, m], ...]; [] keeps the birth size"),
     parameter<&P::flicker, &JsonNode::unit_interval_real>("flicker", "how deep opacity flickers, 0 none to 1 fully out"),
     parameter<&P::flicker_rate, &JsonNode::non_negative_real>("flicker_rate", "flickers per second of age"),
-    parameter<&P::gravity, &JsonNode::vec3>("gravity", "acceleration g, m/s^2: f = m g"),
+    parameter<&P::gravity, &JsonNode::vec3>("gravity", "acceleration g, m/s^2: f = m g; a gravity in the scene's forces replaces it"),
     parameter<&P::drag, &JsonNode::non_negative_real>("drag", "k, N s/m: f = k (w - v), drag towards the air"),
     parameter<&P::wind, &JsonNode::vec3>("wind", "the air's velocity w, m/s"),
     parameter<&P::gust_amplitude, &JsonNode::non_negative_real>("gust_amplitude", "gusts: w (1 + A sin 2 pi f t), A"),
@@ -57,14 +58,15 @@ LayerBlueprint emitter_effect_layer(std::string_view preset, const EmitterEffect
   emitter.velocity = VelocityCone{p.direction, p.spread, p.speed, p.inherit};
   emitter.attributes = SpawnAttributes{p.lifetime, p.colour.from, p.colour.to, p.alpha, p.size, p.mass};
 
-  ParticleModel model;
-  model.forces.assign(context.shared_forces.begin(), context.shared_forces.end());
-  if (p.gravity != Vec3f::Zero()) model.forces.push_back(Gravity{p.gravity});
-  if (p.drag > 0.0f) model.forces.push_back(Wind{p.wind, p.drag, p.gust_amplitude, p.gust_frequency});
-  if (p.lift != 0.0f) model.forces.push_back(Buoyancy{{0.0f, 1.0f, 0.0f}, p.lift, p.cooling_time});
+  std::vector<ForceField> own;
+  if (p.gravity != Vec3f::Zero()) own.push_back(Gravity{p.gravity});
+  if (p.drag > 0.0f) own.push_back(Wind{p.wind, p.drag, p.gust_amplitude, p.gust_frequency});
+  if (p.lift != 0.0f) own.push_back(Buoyancy{{0.0f, 1.0f, 0.0f}, p.lift, p.cooling_time});
   if (p.turbulence > 0.0f && p.drag > 0.0f) {
-    model.forces.push_back(CurlNoise{p.drag * p.turbulence / p.mass, p.turbulence_scale, p.wind, context.noise_seed});
+    own.push_back(CurlNoise{p.drag * p.turbulence / p.mass, p.turbulence_scale, p.wind, context.noise_seed});
   }
+  ParticleModel model;
+  model.forces = preset_forces(context.shared_forces, own);
   model.planes.assign(context.shared_planes.begin(), context.shared_planes.end());
   if (p.ground) {
     Plane ground;

@@ -5,7 +5,7 @@
 // snow_preset.hpp).
 //
 // Physics, in the order the forces act (after the scene's own):
-//   gravity     f = m g
+//   gravity     f = m g, where the scene's forces list no gravity (shared_forces.hpp)
 //   drag/wind   f = k (w(t) - v), drag towards the air's velocity w, which gusts:
 //               w(t) = w (1 + A sin 2 pi f t)   (core/forces/wind.hpp)
 //   buoyancy    f = m b up / (1 + age / t_c)      (core/forces/buoyancy.hpp)

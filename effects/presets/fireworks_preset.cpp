@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "effects/presets/shared_forces.hpp"
 #include "emitters/pool_capacity.hpp"
 
 namespace plume {
@@ -36,16 +37,18 @@ constexpr std::array kParameters = {
     parameter<&P::spark_drag, &JsonNode::non_negative_real>("spark_drag", "k of a spark's drag f = -k v"),
     parameter<&P::spark_colours, palette>("spark_colours", "palette a shell's colour is picked from, [[r, g, b], ...]"),
     parameter<&P::spark_alpha_over_life, unit_life_curve>("spark_alpha_over_life", "a spark's opacity curve [[age, a], ...]"),
-    parameter<&P::gravity, &JsonNode::vec3>("gravity", "acceleration g, m/s^2, on rockets and sparks"),
+    parameter<&P::gravity, &JsonNode::vec3>(
+        "gravity", "acceleration g, m/s^2, on rockets and sparks; a gravity in the scene's forces replaces it"),
     parameter<&P::max_particles, particle_budget>("max_particles", "cap of each pool; spawns beyond it are dropped and counted"),
     parameter<&P::blend, blend_mode>("blend", "how the renderer blends: additive or alpha"),
 };
 
 ParticleModel falling(const FireworksParameters& p, float drag, const BlueprintContext& context) {
+  std::vector<ForceField> own;
+  if (p.gravity != Vec3f::Zero()) own.push_back(Gravity{p.gravity});
+  if (drag > 0.0f) own.push_back(Drag{drag});
   ParticleModel model;
-  model.forces.assign(context.shared_forces.begin(), context.shared_forces.end());
-  if (p.gravity != Vec3f::Zero()) model.forces.push_back(Gravity{p.gravity});
-  if (drag > 0.0f) model.forces.push_back(Drag{drag});
+  model.forces = preset_forces(context.shared_forces, own);
   model.planes.assign(context.shared_planes.begin(), context.shared_planes.end());
   return model;
 }

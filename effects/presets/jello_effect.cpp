@@ -25,7 +25,8 @@ constexpr std::array kParameters = {
     parameter<&P::structural, spring_parameters>("structural", "springs between axis neighbours: ks N/m, kd N s/m"),
     parameter<&P::shear, spring_parameters>("shear", "springs on the diagonals of every face and through every cell"),
     parameter<&P::bend, spring_parameters>("bend", "springs two cells apart along each axis"),
-    parameter<&P::gravity, &JsonNode::vec3>("gravity", "acceleration g, m/s^2: f = m g"),
+    parameter<&P::gravity, &JsonNode::vec3>(
+        "gravity", "acceleration g, m/s^2: f = m g; a gravity in the scene's forces replaces it"),
     parameter<&P::drag, &JsonNode::non_negative_real>("drag", "k of air drag f = -k v, N s/m"),
 };
 

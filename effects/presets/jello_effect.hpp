@@ -1,8 +1,9 @@
 #pragma once
 // The "jello" effect: a spring-mass cube (systems/jello.hpp) of size^3 particles `spacing`
 // apart, its lowest corner at the entry's "position", every particle starting at
-// "velocity". It falls under `gravity` and the scene's forces, loses speed to `drag`
-// (f = -k v) and collides with the scene's planes:
+// "velocity". It falls under the scene's forces and its own `gravity` (where the scene
+// lists none: shared_forces.hpp), loses speed to `drag` (f = -k v) and collides with the
+// scene's planes:
 //   {"type": "jello", "name": "cube", "position": [-0.35, 2, -0.35], "size": 8}
 // It is spawned with the scene and stepped until the end.
 #include <cstdint>

@@ -28,7 +28,7 @@ struct LayerBlueprint {
 
 // What a preset needs from the scene to lay out its layers.
 struct BlueprintContext {
-  std::span<const ForceField> shared_forces;  // act before the preset's own
+  std::span<const ForceField> shared_forces;  // act before the preset's own (shared_forces.hpp)
   std::span<const Plane> shared_planes;       // collide before the preset's own
   double dt = 1.0 / 240.0;                    // the step pools are sized for
   std::uint32_t noise_seed = 1;               // for the effect's turbulence

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "effects/scene/scene.hpp"
 #include "effects/world/world.hpp"
@@ -111,6 +112,32 @@ TEST(EffectPresets, ARocketBurstsIntoExactlyItsSparks) {
   EXPECT_LT(sparks.column(Attribute::alpha)[0], alpha_at_burst);
   run(world, 1.2);
   EXPECT_EQ(world.effects()[0].alive(), 0u);
+}
+
+TEST(EffectPresets, AGravityInTheSceneReplacesThePresetsOwnSoFlakesAndRocketsFallAtOneG) {
+  // Flakes and rockets without drag, spawned at rest high up, fall freely: symplectic Euler
+  // adds g dt to v each step, so the acceleration measured between two steps is g. Before
+  // the rule the scene's gravity added to the preset's own and it measured 2 g. Where the
+  // scene lists none, the preset's own acts.
+  const std::string effects =
+      R"({"type": "snow", "name": "flakes", "position": [0, 100, 0], "rate": 0, "bursts": [{"time": 0, "count": 8}],
+          "shape": {"type": "point"}, "speed": 0, "drag": 0, "ground": null},
+         {"type": "fireworks", "name": "show", "position": [0, 100, 0], "rate": 0,
+          "bursts": [{"time": 0, "count": 4}], "speed": 0, "rocket_drag": 0})";
+  for (const char* forces : {R"("forces": [{"type": "gravity", "g": [0, -9.81, 0]}], )", ""}) {
+    World world = world_of(effects, 1, std::string(R"("dt": 0.001, )") + forces);
+    run(world, 0.02);
+    std::vector<float> v1;
+    for (const Effect& e : world.effects()) v1.push_back(e.system()->pool().column(Attribute::vy)[0]);
+    const int steps = 40;  // well inside the rockets' fuse, 1.2 s at the least
+    for (int i = 0; i < steps; ++i) world.step();
+    for (std::size_t k = 0; k < world.effects().size(); ++k) {
+      const ParticlePool& pool = pool_of(world, k);
+      ASSERT_GT(pool.alive(), 0u) << world.effects()[k].name();
+      const double a = (pool.column(Attribute::vy)[0] - v1[k]) / (steps * world.dt());
+      EXPECT_NEAR(a, -9.81, 1e-3) << world.effects()[k].name() << " with \"" << forces << "\"";
+    }
+  }
 }
 
 TEST(EffectPresets, APoolNeverExceedsItsCapacityAndCountsWhatItDropped) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "effects/scene/scene.hpp"
 #include "plume/scene_error.hpp"
@@ -83,6 +84,47 @@ TEST(SpringEffects, ClothFallsOntoTheScenesGroundAndTheScenesWindPushesIt) {
   const float* z = pool.column(Attribute::pz);
   EXPECT_GT(z[0], 0.01f) << "blown downwind, along +z";
   EXPECT_TRUE(state_is_finite(pool));
+}
+
+// The mean of the live particles' `a` (equal masses: their centre of mass, which the springs,
+// internal forces in pairs, never move).
+float mean(const ParticlePool& pool, Attribute a) {
+  double sum = 0.0;
+  for (float value : pool.live(a)) sum += value;
+  return static_cast<float>(sum / static_cast<double>(pool.alive()));
+}
+
+TEST(SpringEffects, AGravityInTheSceneReplacesTheEffectsOwnSoItFallsAtOneG) {
+  // Unpinned and clear of the ground, each falls freely: its centre of mass has v = -g t and,
+  // after symplectic Euler's first-order offset of g dt t / 2, y = y0 - g t^2 / 2. Before the
+  // rule the scene's gravity added to the effect's own and pulled at 2 g. The scene's applies
+  // even over an explicit "gravity" ("moon"), which acts only where the scene lists none.
+  const std::string effects = R"("effects": [
+      {"type": "cloth", "name": "sheet", "position": [0, 10, 0], "width": 4, "height": 4, "mass": 1,
+       "pinned_corners": []},
+      {"type": "cloth", "name": "moon", "position": [5, 10, 0], "width": 4, "height": 4, "mass": 1,
+       "pinned_corners": [], "gravity": [0, -1.62, 0]},
+      {"type": "jello", "name": "cube", "position": [-5, 10, 0], "size": 3, "mass": 1}]})";
+  const std::string scene_gravity = R"("forces": [{"type": "gravity", "g": [0, -9.81, 0]}], )";
+  const std::string step = R"({"dt": 0.001, "integrator": "symplectic_euler", )";
+  for (const bool scene_lists_gravity : {true, false}) {
+    World world(parse_scene(step + (scene_lists_gravity ? scene_gravity : "") + effects, "gravity.json"),
+                {.threads = 1});
+    std::vector<float> y0;
+    for (const Effect& e : world.effects()) y0.push_back(mean(e.system()->pool(), Attribute::py));
+    const int steps = 50;
+    for (int i = 0; i < steps; ++i) world.step();
+    const float t = static_cast<float>(steps * world.dt());
+    for (std::size_t k = 0; k < world.effects().size(); ++k) {
+      const Effect& e = world.effects()[k];
+      const float g = (!scene_lists_gravity && e.name() == "moon") ? 1.62f : 9.81f;
+      const ParticlePool& pool = e.system()->pool();
+      EXPECT_NEAR(mean(pool, Attribute::vy), -g * t, 1e-4f * g * t) << e.name() << ", scene gravity "
+                                                                    << scene_lists_gravity;
+      EXPECT_NEAR(mean(pool, Attribute::py), y0[k] - 0.5f * g * t * t, g * static_cast<float>(world.dt()) * t)
+          << e.name() << ", scene gravity " << scene_lists_gravity;
+    }
+  }
 }
 
 TEST(SpringEffects, AJelloIsALatticeAboveItsPosition) {
