@@ -42,6 +42,12 @@ void check(const CheckOptions& options, std::FILE* out) {
                vec(c.up).c_str(), c.fov_degrees);
   std::fprintf(out, "shared     %zu forces, %zu planes\n", scene.forces.size(), scene.planes.size());
   std::fprintf(out, "effects    %zu\n", scene.effects.size());
+  // Warnings come before the effects' details, so a long scene does not bury them.
+  for (const EffectDescription& description : scene.effects) {
+    for (const std::string& w : gravity_warnings(gravity_sources(description, scene.forces))) {
+      std::fprintf(out, "warning    %s (%s): %s\n", description.name.c_str(), description.type.c_str(), w.c_str());
+    }
+  }
   for (const EffectDescription& description : scene.effects) {
     const Effect effect = build_effect(description, context);
     std::fprintf(out, "\n%s (%s)", effect.name().c_str(), effect.type().c_str());

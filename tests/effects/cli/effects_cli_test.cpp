@@ -65,6 +65,43 @@ TEST_F(PlumeCommands, CheckCommandValidatesAndDescribesWhatWouldBeSimulated) {
   EXPECT_EQ(plume("check").status, 2);
 }
 
+TEST_F(PlumeCommands, CheckWarnsWhereGravityIsGivenTwiceAndSaysWhichApplies) {
+  write("twice.json", R"({"forces": [{"type": "gravity", "g": [0, -9.81, 0]}],
+      "effects": [{"type": "cloth", "name": "banner"}, {"type": "smoke", "name": "chimney"},
+                  {"type": "particles", "name": "chain", "particles": [{"x": [0, 1, 0]}],
+                   "forces": [{"type": "gravity"}]}]})");
+  const ProgramRun run = plume("check '" + work("twice.json") + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("\nwarning    banner (cloth): gravity is given by the scene's \"forces\" and by the effect's "
+                         "own \"gravity\": the scene's acts and the effect's is dropped (a preset's own gravity "
+                         "applies only where the scene lists none)\n"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("\nwarning    chain (particles): gravity acts 2 times, adding up (once in the scene's "
+                         "\"forces\", once in the effect's own \"forces\"): forces the scene file lists all act as "
+                         "written; only a preset's own gravity gives way to the scene's\n"),
+            std::string::npos)
+      << run.out;
+  EXPECT_EQ(run.out.find("warning    chimney"), std::string::npos) << "smoke brings no gravity\n" << run.out;
+  EXPECT_NE(run.out.find("  pool cloth     1024 particles, "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find(", 1 forces, 0 planes\n"), std::string::npos) << "the cloth's gravity is gone\n" << run.out;
+
+  write("two.json", R"({"forces": [{"type": "gravity"}, {"type": "gravity"}], "effects": [{"type": "snow"}]})");
+  const ProgramRun two = plume("check '" + work("two.json") + "'");
+  ASSERT_EQ(two.status, 0) << two.err;
+  EXPECT_NE(two.out.find("\nwarning    snow0 (snow): gravity acts 2 times, adding up (2 times in the scene's "
+                         "\"forces\"): "),
+            std::string::npos)
+      << two.out;
+
+  for (const char* shipped : {"cloth.json", "fire.json", "fireworks.json", "jello.json", "pendulum.json", "rain.json",
+                              "showcase.json", "smoke.json", "snow.json"}) {
+    const ProgramRun clean = plume("check '" + scene(shipped) + "'");
+    ASSERT_EQ(clean.status, 0) << shipped << ": " << clean.err;
+    EXPECT_EQ(clean.out.find("warning"), std::string::npos) << shipped << "\n" << clean.out;
+  }
+}
+
 TEST_F(PlumeCommands, SimulateCommandEveryPresetSceneRunsAndReportsLiveCountsAndPhases) {
   for (const char* name : {"smoke.json", "fire.json", "snow.json", "fireworks.json"}) {
     const ProgramRun run = plume("simulate '" + scene(name) + "' --steps 120");
