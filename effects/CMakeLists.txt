@@ -2,6 +2,7 @@
 add_library(plume_effects
   presets/cloth_effect.cpp
   presets/effect_builder.cpp
+  presets/effect_types.cpp
   presets/emitter_effect.cpp
   presets/fire_preset.cpp
   presets/fireworks_preset.cpp

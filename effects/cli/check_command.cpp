@@ -7,6 +7,7 @@
 
 #include "effects/cli/report_format.hpp"
 #include "effects/presets/effect_builder.hpp"
+#include "effects/presets/effect_types.hpp"
 #include "effects/world/particle_budget.hpp"
 #include "effects/presets/preset_catalogue.hpp"
 #include "effects/scene/scene_data.hpp"
@@ -53,10 +54,11 @@ void check(const CheckOptions& options, std::FILE* out) {
   for (const EffectSpec& description : scene.effects) {
     const Effect effect = build_effect(description, context);
     std::fprintf(out, "\n%s (%s)", effect.name().c_str(), effect.type().c_str());
-    if (effect.type() == "cloth" || effect.type() == "jello") {
+    const Placed placed = find_effect_type(effect.type())->placed;
+    if (placed == Placed::position) {
       // Built with the scene and stepped to the end: a place, but no window or blend.
       std::fprintf(out, " at %s", vec(effect.placement().position).c_str());
-    } else if (effect.type() != "particles") {
+    } else if (placed == Placed::window) {
       std::fprintf(out, " at %s, %s, blend %s", vec(effect.placement().position).c_str(),
                    window(effect.placement()).c_str(), std::string(name(effect.blend())).c_str());
     }

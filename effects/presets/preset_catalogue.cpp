@@ -1,5 +1,7 @@
 #include "effects/presets/preset_catalogue.hpp"
 
+#include "effects/presets/effect_types.hpp"
+
 namespace plume {
 namespace {
 
@@ -25,20 +27,11 @@ struct Values {
 }  // namespace
 
 std::vector<PresetEntry> preset_catalogue() {
-  return {
-      {"smoke", "rises by buoyancy as it cools, curls in turbulence, grows and fades",
-       values(emitter_effect_parameters(), preset_defaults(EmitterPreset::smoke))},
-      {"fire", "short-lived flames, white-yellow to red to dark, flickering, additive",
-       values(emitter_effect_parameters(), preset_defaults(EmitterPreset::fire))},
-      {"snow", "slow flakes in gusty wind and turbulence that settle on the ground and stay",
-       values(emitter_effect_parameters(), preset_defaults(EmitterPreset::snow))},
-      {"fireworks", "rockets that burst into shells of sparks falling under gravity and drag, fading",
-       values(fireworks_parameters(), FireworksParameters{})},
-      {"cloth", "a spring-mass cloth hanging from pinned particles: stretch, shear and bend springs",
-       values(cloth_parameters(), ClothParameters{})},
-      {"jello", "a spring-mass cube with structural, shear and bend springs",
-       values(jello_parameters(), JelloParameters{})},
-  };
+  std::vector<PresetEntry> catalogue;
+  for (const NamedChoice<EffectType>& type : effect_types()) {
+    if (type.value.defaults != nullptr) catalogue.push_back({type.name, type.value.summary, type.value.defaults()});
+  }
+  return catalogue;
 }
 
 std::vector<ParameterValue> parameter_values(const EffectSpec& effect) {

@@ -2,8 +2,8 @@
 // One entry of a scene's "effects": its name, type, placement and what kind of effect it
 // is. Each kind is a description with its parser (particles_effect.hpp for "particles";
 // the presets' parameter tables for smoke, fire, snow and fireworks; cloth_effect.hpp and
-// jello_effect.hpp for the spring-mass "cloth" and "jello"); the table of
-// effect_description.cpp maps type names to them.
+// jello_effect.hpp for the spring-mass "cloth" and "jello"); the registry of effect types
+// (effects/presets/effect_types.hpp) maps type names to them.
 //
 // A preset entry takes the keys every preset takes, then any of its preset's parameters as
 // overrides of the defaults:

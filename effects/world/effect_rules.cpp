@@ -1,12 +1,13 @@
-#include "plume/effect_rules.hpp"
+#include <plume/effect_rules.hpp>
+
+#include "effects/presets/effect_types.hpp"
 
 namespace plume {
 
 EffectRules default_rules(std::string_view type) {
   EffectRules rules;
   rules.effect = type;
-  const bool in_sync = type == "fireworks" || type == "particles" || type == "cloth" || type == "jello";
-  rules.cull = in_sync ? CullPolicy::never : CullPolicy::pause;
+  if (const EffectType* known = find_effect_type(type)) rules.cull = known->cull;
   return rules;
 }
 

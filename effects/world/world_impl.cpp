@@ -11,6 +11,7 @@
 #include "systems/mechanical_energy.hpp"
 #include "effects/world/camera_view.hpp"
 #include "effects/presets/effect_builder.hpp"
+#include "effects/presets/effect_types.hpp"
 #include "plume/scene_error.hpp"
 #include "systems/numerical_guard.hpp"
 
@@ -181,7 +182,7 @@ WorldImpl::Template& WorldImpl::template_for(std::string_view effect) {
     for (const EffectSpec& d : scene_effects_) names += "\"" + d.name + "\", ";
     for (const Template& t : templates_) names += "\"" + t.name + "\", ";
     throw std::invalid_argument("cannot trigger \"" + std::string(effect) + "\": no scene or prepared effect has that name (" +
-                                names + "none else) and it is not a preset (smoke, fire, snow, fireworks)");
+                                names + "none else) and it is not a preset (" + triggerable_types() + ")");
   }
 }
 
