@@ -9,15 +9,17 @@ add_executable(plume_bench
   w5_game_loop_bench.cpp
   w6_render_bench.cpp
   ${PROJECT_SOURCE_DIR}/tests/core/allocation_counter.cpp)
-# plume_osmesa: W6's bare draw calls OpenGL itself.
-target_link_libraries(plume_bench PRIVATE plume::render plume_game_loop_demo benchmark::benchmark plume_osmesa)
+# OSMesa: W6's bare draw calls OpenGL itself; Boost: the W1 and accuracy peers run Odeint.
+target_link_libraries(plume_bench PRIVATE
+  plume::engine_internals plume_render plume::accuracy plume_game_loop_demo benchmark::benchmark
+  OSMesa::OSMesa Boost::headers)
 # W5 counts heap allocations with the test suite's counter, which wraps malloc.
 target_link_options(plume_bench PRIVATE "LINKER:--wrap=malloc")
 set_target_properties(plume_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The largest stable step of each integrator on W4, and what a simulated second costs there.
 add_executable(plume_w4_stability w4_stability.cpp)
-target_link_libraries(plume_w4_stability PRIVATE plume::systems)
+target_link_libraries(plume_w4_stability PRIVATE plume::engine_internals)
 set_target_properties(plume_w4_stability PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # W1/euler throughput against N, drawn from plume_bench's JSON report (bench/README.md).

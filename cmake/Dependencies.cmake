@@ -1,5 +1,6 @@
-# Every external dependency Plume uses, found in one place. They come from the Debian
-# packages listed in cmake/debian-packages.txt; cmake/setup.sh installs them.
+# Every external dependency Plume uses, found in one place, and only those of the parts
+# being built (see plume_with_* in CMakeLists.txt). They come from the Debian packages
+# listed in cmake/debian-packages.txt; cmake/setup.sh installs them.
 function(plume_require package)
   find_package(${package} ${ARGN} QUIET)
   if(NOT ${package}_FOUND)
@@ -8,23 +9,21 @@ function(plume_require package)
   endif()
 endfunction()
 
+# The engine.
 plume_require(Eigen3 3.4 NO_MODULE)
 plume_require(TBB)
 plume_require(nlohmann_json 3.10)
-plume_require(Boost 1.74 CONFIG)  # header-only: Odeint, the accuracy study's peer
-find_package(Threads REQUIRED)
-plume_require(PNG 1.6)
-# OSMesa ships no CMake package: its header and library, as one imported target.
-find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
-find_library(OSMESA_LIBRARY OSMesa)
-if(NOT OSMESA_INCLUDE_DIR OR NOT OSMESA_LIBRARY)
-  message(FATAL_ERROR "Plume needs OSMesa: install the Debian packages of "
-                      "cmake/debian-packages.txt (cmake/setup.sh does it).")
-endif()
-add_library(plume_osmesa INTERFACE IMPORTED)
-target_include_directories(plume_osmesa INTERFACE ${OSMESA_INCLUDE_DIR})
-target_link_libraries(plume_osmesa INTERFACE ${OSMESA_LIBRARY})
 
+if(plume_with_render)
+  plume_require(PNG 1.6)
+  list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)  # FindOSMesa.cmake
+  plume_require(OSMesa)
+endif()
+# Header-only: Odeint, the peer of the accuracy study and of the W1 benchmarks (which
+# come with the study).
+if(plume_with_accuracy)
+  plume_require(Boost 1.74 CONFIG)
+endif()
 if(PLUME_BUILD_TESTS)
   plume_require(GTest)
 endif()

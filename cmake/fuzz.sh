@@ -13,7 +13,8 @@ jobs=${PLUME_JOBS:-$(nproc)}
 compiler=${PLUME_FUZZ_CXX:-$(command -v clang++ || command -v clang++-14)}
 
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DPLUME_BUILD_FUZZERS=ON -DPLUME_BUILD_TESTS=OFF -DPLUME_BUILD_BENCHMARKS=OFF >/dev/null
+  -DPLUME_BUILD_FUZZERS=ON -DPLUME_BUILD_TESTS=OFF -DPLUME_BUILD_BENCHMARKS=OFF -DPLUME_BUILD_CLI=OFF \
+  -DPLUME_BUILD_RENDER=OFF -DPLUME_BUILD_EXAMPLES=OFF >/dev/null
 cmake --build "$build" -j"$jobs" --target plume_scene_loader_fuzz plume_tableau_loader_fuzz
 
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}

@@ -45,6 +45,6 @@ case "${1:-}" in
 esac
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -D$option=ON \
-  -DPLUME_BUILD_BENCHMARKS=OFF -DPLUME_BUILD_TESTS=ON "${extra_options[@]}" >/dev/null
+  -DPLUME_BUILD_BENCHMARKS=OFF -DPLUME_BUILD_EXAMPLES=OFF -DPLUME_BUILD_TESTS=ON "${extra_options[@]}" >/dev/null
 cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 600 "${ctest_selection[@]}"

@@ -1,4 +1,4 @@
-add_library(plume_systems
+target_sources(plume_engine PRIVATE
   attributes_over_life.cpp
   block_conjugate_gradient.cpp
   cloth.cpp
@@ -8,11 +8,8 @@ add_library(plume_systems
   particle_system.cpp
   spring_implicit_euler.cpp
   spring_mesh.cpp
-  stability_search.cpp
-  reference/accuracy_method.cpp
-  reference/accuracy_study.cpp
-  reference/reference_problems.cpp)
-add_library(plume::systems ALIAS plume_systems)
-target_link_libraries(plume_systems PUBLIC plume::core)
-# Boost.Odeint (header-only) runs the reference problems as Plume's peer.
-target_link_libraries(plume_systems PRIVATE Boost::headers)
+  stability_search.cpp)
+
+if(plume_with_accuracy)
+  add_subdirectory(reference)
+endif()

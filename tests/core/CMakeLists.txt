@@ -17,7 +17,7 @@ plume_test_binary(plume_core_tests
   adaptive_runge_kutta_test.cpp
   implicit_euler_test.cpp
   allocation_counter.cpp)
-# The reference problems the solvers are measured on live in systems/.
-target_link_libraries(plume_core_tests PRIVATE plume::systems)
+# The reference problems the solvers are measured on are the accuracy study's.
+target_link_libraries(plume_core_tests PRIVATE plume::engine_internals plume::accuracy)
 # allocation_counter.cpp counts the binary's mallocs (Eigen's allocations among them).
 target_link_options(plume_core_tests PRIVATE "LINKER:--wrap=malloc")

@@ -6,4 +6,4 @@ plume_test_binary(plume_emitters_tests
   emitter_test.cpp
   death_burst_test.cpp
   pool_capacity_test.cpp)
-target_link_libraries(plume_emitters_tests PRIVATE plume::emitters)
+target_link_libraries(plume_emitters_tests PRIVATE plume::engine_internals)

@@ -3,7 +3,7 @@
 # executables link libFuzzer's main.
 function(plume_fuzzer name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE plume::effects plume::options)
+  target_link_libraries(${name} PRIVATE plume::engine_internals)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   # At the top of the build tree, where cmake/fuzz.sh runs them.
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -14,4 +14,4 @@ plume_test_binary(plume_systems_tests
   particle_euler_test.cpp
   reference_problems_test.cpp
   accuracy_study_test.cpp)
-target_link_libraries(plume_systems_tests PRIVATE plume::systems plume::emitters)
+target_link_libraries(plume_systems_tests PRIVATE plume::engine_internals plume::accuracy)

@@ -1,0 +1,25 @@
+# The plume program, built at the top of the build tree (build/plume) where scripts and
+# the end-to-end tests expect it.
+add_executable(plume
+  main.cpp
+  accuracy_arguments.cpp
+  accuracy_command.cpp
+  accuracy_report.cpp
+  arguments.cpp
+  atomic_output_file.cpp
+  check_command.cpp
+  csv_dump.cpp
+  effects_command.cpp
+  option_values.cpp
+  render_arguments.cpp
+  render_command.cpp
+  render_progress.cpp
+  simulate_command.cpp
+  simulation_fault.cpp
+  staging_folder.cpp
+  stability_report.cpp
+  usage.cpp
+  work_precision_plot.cpp)
+target_link_libraries(plume PRIVATE plume_render plume::accuracy plume::engine_internals)
+target_compile_definitions(plume PRIVATE PLUME_VERSION="${PROJECT_VERSION}")
+set_target_properties(plume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,19 @@
+# Plume::render, clips: the OSMesa renderer, PNG frames and contact sheets, the pipe to the
+# ffmpeg program (found on PATH when a video is asked for, so not a build dependency).
+# OSMesa and libpng stay private: only a program that links Plume::render links them.
+add_library(plume_render STATIC
+  contact_sheet.cpp
+  depth_sort.cpp
+  gl_context.cpp
+  gl_program.cpp
+  png_file.cpp
+  program_on_path.cpp
+  renderer.cpp
+  video_encoder.cpp
+  view_transform.cpp
+  world_render_scene.cpp)
+add_library(Plume::render ALIAS plume_render)
+set_target_properties(plume_render PROPERTIES EXPORT_NAME render)
+target_link_libraries(plume_render
+  PUBLIC plume_engine
+  PRIVATE $<BUILD_INTERFACE:plume::engine_internals> OSMesa::OSMesa PNG::PNG)
