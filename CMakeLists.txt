@@ -23,6 +23,7 @@ option(PLUME_BUILD_EXAMPLES "Build the example programs (plume_game_loop)" ${PRO
 option(PLUME_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(PLUME_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ${PROJECT_IS_TOP_LEVEL})
 option(PLUME_BUILD_FUZZERS "Build the libFuzzer harnesses of the file loaders (Clang only)" OFF)
+option(PLUME_INSTALL "Generate the install rules of the Plume package" ${PROJECT_IS_TOP_LEVEL})
 
 # What a chosen part needs is built with it: the tests run the CLI; the CLI, the tests and
 # the benchmarks use the renderer and the accuracy study; W5 measures the example game loop.
@@ -82,4 +83,7 @@ if(PLUME_BUILD_TESTS)
 endif()
 if(PLUME_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
+endif()
+if(PLUME_INSTALL)
+  include(cmake/Install.cmake)
 endif()
