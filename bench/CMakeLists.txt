@@ -11,7 +11,7 @@ add_executable(plume_bench
   ${PROJECT_SOURCE_DIR}/tests/core/allocation_counter.cpp)
 # OSMesa: W6's bare draw calls OpenGL itself; Boost: the W1 and accuracy peers run Odeint.
 target_link_libraries(plume_bench PRIVATE
-  plume::engine_internals plume_render plume::accuracy plume_game_loop_demo benchmark::benchmark
+  plume::engine_internals Plume::render plume::accuracy plume_game_loop_demo benchmark::benchmark
   OSMesa::OSMesa Boost::headers)
 # W5 counts heap allocations with the test suite's counter, which wraps malloc.
 target_link_options(plume_bench PRIVATE "LINKER:--wrap=malloc")
