@@ -1,22 +1,46 @@
+# The World through its public API alone, as a game uses it: these tests include only
+# <plume/...> and the test support under tests/, link only Plume::engine, and configuring
+# fails if one of them reaches into Plume's internals.
+set(plume_world_test_sources
+  world/effect_window_test.cpp
+  world/step_allocation_test.cpp
+  world/world_advance_test.cpp
+  world/world_budget_test.cpp
+  world/world_culling_test.cpp
+  world/world_guard_test.cpp
+  world/world_test.cpp
+  world/world_triggers_test.cpp
+)
+foreach(source IN LISTS plume_world_test_sources)
+  file(STRINGS ${source} quoted_includes REGEX "^#include \"")
+  foreach(include IN LISTS quoted_includes)
+    if(NOT include MATCHES "^#include \"tests/")
+      message(FATAL_ERROR "tests/effects/${source}: ${include}: World tests include only <plume/...>")
+    endif()
+  endforeach()
+endforeach()
+plume_test_binary(plume_world_tests ${plume_world_test_sources} ../core/allocation_counter.cpp)
+target_link_libraries(plume_world_tests PRIVATE Plume::engine)
+# allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
+target_link_options(plume_world_tests PRIVATE "LINKER:--wrap=malloc")
+# The guard tests run the built program too.
+add_dependencies(plume_world_tests plume)
+target_compile_definitions(plume_world_tests PRIVATE
+  PLUME_EXECUTABLE="$<TARGET_FILE:plume>"
+  PLUME_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
+# Scene reading, the presets, the World's parts, the program and the renderer, with their internals.
 plume_test_binary(plume_effects_tests
   scene/closest_match_test.cpp
   scene/json_document_test.cpp
   scene/scene_test.cpp
   scene/scene_errors_test.cpp
   world/particle_budget_test.cpp
-  world/world_test.cpp
   cli/cli_test.cpp
   presets/presets_test.cpp
-  world/effect_window_test.cpp
-  world/world_advance_test.cpp
-  world/world_budget_test.cpp
   world/camera_view_test.cpp
-  world/world_culling_test.cpp
-  world/world_guard_test.cpp
-  world/world_triggers_test.cpp
   presets/preset_scene_test.cpp
   cli/effects_cli_test.cpp
-  world/step_allocation_test.cpp
   presets/spring_effects_test.cpp
   ../core/allocation_counter.cpp
   scene/tableau_file_test.cpp
@@ -28,7 +52,7 @@ plume_test_binary(plume_effects_tests
   render/depth_sort_test.cpp
   render/png_file_test.cpp
   render/renderer_test.cpp)
-target_link_libraries(plume_effects_tests PRIVATE plume::render)
+target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals Plume::render)
 # allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
 target_link_options(plume_effects_tests PRIVATE "LINKER:--wrap=malloc")
 # The end-to-end tests run the built program on the example scenes.
