@@ -1,8 +1,8 @@
 #include "effects/render/depth_sort.hpp"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
+
+#include "core/parallel.hpp"
 
 namespace plume {
 namespace {
@@ -25,11 +25,13 @@ void DepthSort::sort(std::span<std::uint64_t> keys) {
   std::uint64_t* to = scratch_.data();
   std::uint32_t* counts = counts_.data();
   for (int shift = 32; shift < 64; shift += 8) {
-    tbb::parallel_for(std::size_t{0}, chunks, [=](std::size_t c) {
-      std::uint32_t* count = counts + c * kDigits;
-      std::fill_n(count, kDigits, 0u);
-      const std::size_t end = std::min(n, (c + 1) * kChunk);
-      for (std::size_t i = c * kChunk; i < end; ++i) ++count[(from[i] >> shift) & 0xff];
+    parallel_blocks(chunks, 1, [=](std::size_t first, std::size_t last) {
+      for (std::size_t c = first; c < last; ++c) {
+        std::uint32_t* count = counts + c * kDigits;
+        std::fill_n(count, kDigits, 0u);
+        const std::size_t end = std::min(n, (c + 1) * kChunk);
+        for (std::size_t i = c * kChunk; i < end; ++i) ++count[(from[i] >> shift) & 0xff];
+      }
     });
     // Digit by digit, chunk by chunk: each chunk's first slot for each digit.
     std::uint32_t next = 0;
@@ -44,10 +46,12 @@ void DepthSort::sort(std::span<std::uint64_t> keys) {
       if (next - start == n) one_digit = true;
     }
     if (one_digit) continue;  // every key has this digit: the pass would move nothing
-    tbb::parallel_for(std::size_t{0}, chunks, [=](std::size_t c) {
-      std::uint32_t* slot = counts + c * kDigits;
-      const std::size_t end = std::min(n, (c + 1) * kChunk);
-      for (std::size_t i = c * kChunk; i < end; ++i) to[slot[(from[i] >> shift) & 0xff]++] = from[i];
+    parallel_blocks(chunks, 1, [=](std::size_t first, std::size_t last) {
+      for (std::size_t c = first; c < last; ++c) {
+        std::uint32_t* slot = counts + c * kDigits;
+        const std::size_t end = std::min(n, (c + 1) * kChunk);
+        for (std::size_t i = c * kChunk; i < end; ++i) to[slot[(from[i] >> shift) & 0xff]++] = from[i];
+      }
     });
     std::swap(from, to);
   }

@@ -2,8 +2,6 @@
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/glcorearb.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -11,11 +9,12 @@
 #include <cmath>
 #include <string>
 
+#include "core/parallel.hpp"
+#include "core/plane_collider.hpp"
 #include "effects/render/depth_sort.hpp"
-#include "effects/scene/float3_conversion.hpp"
 #include "effects/render/shaders.hpp"
 #include "effects/render/view_transform.hpp"
-#include "core/plane_collider.hpp"
+#include "effects/scene/float3_conversion.hpp"
 
 namespace plume {
 namespace {
@@ -195,14 +194,13 @@ void Renderer::sort_alpha(const RenderScene& scene, const ViewTransform& view) {
     std::uint64_t* keys = keys_.data() + first;
     const std::uint64_t base = first;
     const Vec3f eye = view.eye, forward = view.forward;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, layer.count, kGrain),
-                      [=](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                          const float depth = (x[i] - eye.x()) * forward.x() + (y[i] - eye.y()) * forward.y() +
-                                              (z[i] - eye.z()) * forward.z();
-                          keys[i] = (std::uint64_t{back_to_front(depth)} << 32) | (base + i);
-                        }
-                      });
+    parallel_blocks(layer.count, kGrain, [=](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i != end; ++i) {
+        const float depth =
+            (x[i] - eye.x()) * forward.x() + (y[i] - eye.y()) * forward.y() + (z[i] - eye.z()) * forward.z();
+        keys[i] = (std::uint64_t{back_to_front(depth)} << 32) | (base + i);
+      }
+    });
     first += layer.count;
   }
   depth_sort_.sort(std::span<std::uint64_t>(keys_.data(), sorted_));
@@ -223,8 +221,8 @@ void Renderer::sort_alpha(const RenderScene& scene, const ViewTransform& view) {
   const std::uint64_t* keys = keys_.data();
   const Source* source_list = sources.data();
   const std::size_t source_count = sources.size();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sorted_, kGrain), [=](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+  parallel_blocks(sorted_, kGrain, [=](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k != end; ++k) {
       const auto j = static_cast<std::size_t>(keys[k] & 0xffffffffu);
       std::size_t s = source_count - 1;
       while (source_list[s].start > j) --s;

@@ -1,17 +1,12 @@
 #include "effects/world/effect.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 
 #include "core/random.hpp"
+#include "systems/phase_timer.hpp"
 
 namespace plume {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-}  // namespace
 
 Effect::Effect(std::string name, std::string type, BlendMode blend, EffectPlacement placement,
                std::vector<LayerBlueprint> layers, std::uint64_t seed)
@@ -132,26 +127,26 @@ void Effect::emit(double dt, std::uint64_t& allowance) {
   const double t = time_;
   const double from = std::max(t, placement_.start) - placement_.start;
   const double to = std::min(t + dt, placement_.end) - placement_.start;
-  const auto started = measuring_ ? Clock::now() : Clock::time_point{};
-  for (EffectLayer& layer : layers_) {
-    const LayerBlueprint& b = layer.blueprint;
-    if (b.death_burst) {
-      ParticleSystem& target = *layers_[b.burst_target].system;
-      const std::span<const ParticleDeath> deaths = layer.system->deaths();
-      const std::uint64_t asked = static_cast<std::uint64_t>(deaths.size()) * b.death_burst->count;
-      const std::uint64_t spawned = burst_deaths(*b.death_burst, deaths, target.pool(), layer.seed, take(asked, allowance));
-      allowance -= std::min(allowance, spawned);
-      spawned_ += spawned;
+  timed(measuring_ ? &emit_seconds_ : nullptr, [&] {
+    for (EffectLayer& layer : layers_) {
+      const LayerBlueprint& b = layer.blueprint;
+      if (b.death_burst) {
+        ParticleSystem& target = *layers_[b.burst_target].system;
+        const std::span<const ParticleDeath> deaths = layer.system->deaths();
+        const std::uint64_t asked = static_cast<std::uint64_t>(deaths.size()) * b.death_burst->count;
+        const std::uint64_t spawned = burst_deaths(*b.death_burst, deaths, target.pool(), layer.seed, take(asked, allowance));
+        allowance -= std::min(allowance, spawned);
+        spawned_ += spawned;
+      }
+      if (b.emitter && to > from) {
+        const std::uint64_t due = take(layer.schedule->due(*b.emitter, from, to - from), allowance);
+        const EmitterPlacement where{emitter_position_at(t + dt), placement_.velocity};
+        const std::size_t spawned = spawn_particles(*b.emitter, layer.system->pool(), due, where, layer.seed);
+        allowance -= std::min<std::uint64_t>(allowance, spawned);
+        spawned_ += spawned;
+      }
     }
-    if (b.emitter && to > from) {
-      const std::uint64_t due = take(layer.schedule->due(*b.emitter, from, to - from), allowance);
-      const EmitterPlacement where{emitter_position_at(t + dt), placement_.velocity};
-      const std::size_t spawned = spawn_particles(*b.emitter, layer.system->pool(), due, where, layer.seed);
-      allowance -= std::min<std::uint64_t>(allowance, spawned);
-      spawned_ += spawned;
-    }
-  }
-  if (measuring_) emit_seconds_ += std::chrono::duration<double>(Clock::now() - started).count();
+  });
 }
 
 void Effect::step(Integrator method, double dt) {
