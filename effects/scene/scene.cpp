@@ -3,6 +3,7 @@
 #include <plume/scene.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -127,6 +128,6 @@ Scene parse_scene(std::string_view text, std::string_view source_name) {
   return SceneAccess::scene(parse_scene_data(text, source_name));
 }
 
-Scene load_scene(const std::filesystem::path& path) { return SceneAccess::scene(load_scene_data(path)); }
+Scene load_scene(std::string_view path) { return SceneAccess::scene(load_scene_data(std::filesystem::path(path))); }
 
 }  // namespace plume

@@ -9,7 +9,7 @@
 // A Scene is a value: copy it to build several Worlds from one file.
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
+
 #include <memory>
 #include <string_view>
 
@@ -60,6 +60,6 @@ Scene parse_scene(std::string_view text, std::string_view source_name);
 
 // Reads a scene file. An unreadable file throws SceneError
 // `cannot read scene file "x.json": No such file or directory`.
-Scene load_scene(const std::filesystem::path& path);
+Scene load_scene(std::string_view path);
 
 }  // namespace plume
