@@ -25,8 +25,8 @@
 #include "effects/render/renderer.hpp"
 #include "effects/render/shaders.hpp"
 #include "effects/render/view_transform.hpp"
-#include "emitters/rain_block.hpp"
 #include "effects/world/pool_view.hpp"
+#include "emitters/rain_block.hpp"
 
 namespace plume::bench {
 namespace {

@@ -12,7 +12,7 @@ case "${1:-}" in
   address)
     build=${PLUME_SANITIZE_BUILD_DIR:-$root/build-asan}
     option=PLUME_SANITIZE_ADDRESS
-    targets=(plume_core_tests plume_systems_tests plume_emitters_tests plume_effects_tests)
+    targets=(plume_core_tests plume_systems_tests plume_emitters_tests plume_effects_tests plume_world_tests)
     # Leaks are errors too, except those made inside Mesa's OSMesa, which the renderer
     # tests draw with and which keeps some records until exit (cmake/lsan.supp).
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:detect_stack_use_after_return=1}
@@ -24,7 +24,7 @@ case "${1:-}" in
   thread)
     build=${PLUME_SANITIZE_BUILD_DIR:-$root/build-tsan}
     option=PLUME_SANITIZE_THREAD
-    targets=(plume_core_tests plume_systems_tests plume_effects_tests)
+    targets=(plume_core_tests plume_systems_tests plume_effects_tests plume_world_tests)
     # Against a oneTBB built with TSan (cmake/tsan_tbb.sh), so that TSan sees TBB's own
     # hand-overs between threads.
     "$root/cmake/tsan_tbb.sh" "$build/onetbb-tsan"

@@ -26,6 +26,7 @@
 // conjugate gradient for dv) and apply (v += dv, then x += h v).
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>

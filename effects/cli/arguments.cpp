@@ -5,10 +5,11 @@
 #include <cmath>
 #include <string>
 
+#include <plume/world_options.hpp>
+
 #include "effects/cli/option_table.hpp"
 #include "effects/cli/option_values.hpp"
 #include "effects/cli/usage_error.hpp"
-#include "plume/world_options.hpp"
 
 namespace plume::cli {
 namespace {

@@ -1,16 +1,15 @@
 #include "effects/cli/check_command.hpp"
 
-#include "effects/scene/float3_conversion.hpp"
-
 #include <cmath>
 #include <string>
 
 #include "effects/cli/report_format.hpp"
 #include "effects/presets/effect_builder.hpp"
 #include "effects/presets/effect_types.hpp"
-#include "effects/world/particle_budget.hpp"
 #include "effects/presets/preset_catalogue.hpp"
+#include "effects/scene/float3_conversion.hpp"
 #include "effects/scene/scene_data.hpp"
+#include "effects/world/particle_budget.hpp"
 
 namespace plume::cli {
 namespace {

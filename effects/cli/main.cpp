@@ -9,6 +9,8 @@
 #include <variant>
 #include <vector>
 
+#include <plume/scene_error.hpp>
+
 #include "effects/cli/accuracy_command.hpp"
 #include "effects/cli/arguments.hpp"
 #include "effects/cli/atomic_output_file.hpp"
@@ -19,7 +21,6 @@
 #include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/usage.hpp"
 #include "effects/cli/usage_error.hpp"
-#include "plume/scene_error.hpp"
 
 namespace {
 

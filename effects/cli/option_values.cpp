@@ -3,9 +3,10 @@
 #include <charconv>
 #include <cmath>
 
+#include <plume/world_options.hpp>
+
 #include "effects/cli/usage_error.hpp"
 #include "effects/scene/closest_match.hpp"
-#include "plume/world_options.hpp"
 
 namespace plume::cli {
 

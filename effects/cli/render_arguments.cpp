@@ -4,11 +4,12 @@
 #include <charconv>
 #include <cmath>
 
+#include <plume/world_options.hpp>
+
 #include "effects/cli/option_table.hpp"
 #include "effects/cli/option_values.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/render/gl_context.hpp"
-#include "plume/world_options.hpp"
 
 namespace plume::cli {
 namespace {

@@ -16,6 +16,8 @@
 #include <system_error>
 #include <vector>
 
+#include <plume/world.hpp>
+
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/render_progress.hpp"
 #include "effects/cli/simulation_fault.hpp"
@@ -23,12 +25,11 @@
 #include "effects/cli/usage_error.hpp"
 #include "effects/render/contact_sheet.hpp"
 #include "effects/render/png_file.hpp"
+#include "effects/render/render_scene.hpp"
 #include "effects/render/renderer.hpp"
 #include "effects/render/video_encoder.hpp"
-#include "effects/render/render_scene.hpp"
 #include "effects/scene/scene_data.hpp"
 #include "effects/scene/showcase_scene.hpp"
-#include <plume/world.hpp>
 
 namespace plume::cli {
 namespace {

@@ -9,12 +9,13 @@
 #include <optional>
 #include <string>
 
+#include <plume/world.hpp>
+
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/csv_dump.hpp"
 #include "effects/cli/report_format.hpp"
 #include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/stability_report.hpp"
-#include <plume/world.hpp>
 
 namespace plume::cli {
 namespace {

@@ -1,7 +1,6 @@
 #include "effects/cli/stability_report.hpp"
 
 #include <algorithm>
-
 #include <string>
 
 namespace plume::cli {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "effects/scene/named_choice.hpp"
 #include "effects/presets/spring_effect_model.hpp"
+#include "effects/scene/named_choice.hpp"
 
 namespace plume {
 

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "core/vec3.hpp"
-#include "effects/scene/effect_placement.hpp"
 #include "effects/presets/preset_parameter.hpp"
+#include "effects/scene/effect_placement.hpp"
 #include "systems/cloth.hpp"
 
 namespace plume {

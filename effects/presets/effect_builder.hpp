@@ -7,9 +7,9 @@
 
 #include "core/forces/force_field.hpp"
 #include "core/plane_collider.hpp"
-#include "effects/world/effect.hpp"
-#include "effects/scene/effect_spec.hpp"
 #include "effects/presets/shared_forces.hpp"
+#include "effects/scene/effect_spec.hpp"
+#include "effects/world/effect.hpp"
 
 namespace plume {
 

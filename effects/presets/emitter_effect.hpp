@@ -18,11 +18,12 @@
 #include <string_view>
 #include <vector>
 
+#include <plume/blend_mode.hpp>
+
 #include "core/vec3.hpp"
-#include "plume/blend_mode.hpp"
 #include "effects/presets/layer_blueprint.hpp"
-#include "effects/scene/parameter_values.hpp"
 #include "effects/presets/preset_parameter.hpp"
+#include "effects/scene/parameter_values.hpp"
 #include "emitters/burst.hpp"
 #include "emitters/float_range.hpp"
 #include "emitters/spawn_shape.hpp"

@@ -19,11 +19,12 @@
 #include <span>
 #include <vector>
 
+#include <plume/blend_mode.hpp>
+
 #include "core/vec3.hpp"
-#include "plume/blend_mode.hpp"
 #include "effects/presets/layer_blueprint.hpp"
-#include "effects/scene/parameter_values.hpp"
 #include "effects/presets/preset_parameter.hpp"
+#include "effects/scene/parameter_values.hpp"
 
 namespace plume {
 

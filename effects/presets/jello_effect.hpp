@@ -10,8 +10,8 @@
 #include <span>
 
 #include "core/vec3.hpp"
-#include "effects/scene/effect_placement.hpp"
 #include "effects/presets/preset_parameter.hpp"
+#include "effects/scene/effect_placement.hpp"
 #include "systems/jello.hpp"
 
 namespace plume {

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "effects/scene/named_choice.hpp"
-#include "effects/world/particle_budget.hpp"
 #include "effects/scene/physics_parsers.hpp"
+#include "effects/world/particle_budget.hpp"
 #include "emitters/rain_block.hpp"
 
 namespace plume {

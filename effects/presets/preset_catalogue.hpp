@@ -2,6 +2,7 @@
 // The presets a scene can name, with their parameters: for `plume effects` (defaults) and
 // `plume check` (the values one scene's effect ends up with).
 #include <nlohmann/json.hpp>
+
 #include <string_view>
 #include <vector>
 

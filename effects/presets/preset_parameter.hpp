@@ -7,9 +7,10 @@
 //
 //   constexpr std::array kParameters = {
 //       parameter<&SnowParameters::rate, &JsonNode::non_negative_number>("rate", "flakes per second"), ...};
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <span>
 #include <string_view>
 #include <vector>

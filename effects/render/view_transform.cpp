@@ -1,6 +1,7 @@
 #include "effects/render/view_transform.hpp"
 
 #include <Eigen/Geometry>
+
 #include <cmath>
 #include <numbers>
 

@@ -6,8 +6,9 @@
 // pixels_per_metre = height / (2 tan(fov / 2)).
 #include <Eigen/Core>
 
+#include <plume/camera.hpp>
+
 #include "core/vec3.hpp"
-#include "plume/camera.hpp"
 
 namespace plume {
 

@@ -14,12 +14,12 @@
 #include <variant>
 
 #include "effects/presets/cloth_effect.hpp"
-#include "effects/scene/effect_placement.hpp"
 #include "effects/presets/emitter_effect.hpp"
 #include "effects/presets/fireworks_preset.hpp"
 #include "effects/presets/jello_effect.hpp"
-#include "effects/scene/json_reader.hpp"
 #include "effects/presets/particles_effect.hpp"
+#include "effects/scene/effect_placement.hpp"
+#include "effects/scene/json_reader.hpp"
 
 namespace plume {
 

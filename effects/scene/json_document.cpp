@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "plume/scene_error.hpp"
+#include <plume/scene_error.hpp>
 
 namespace plume {
 namespace {

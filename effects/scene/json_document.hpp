@@ -4,6 +4,7 @@
 // (scene files are written by hand) and rejects what a DOM would silently lose or bend:
 // a key given twice in one object, and a number too large for a double.
 #include <nlohmann/json.hpp>
+
 #include <string>
 #include <string_view>
 

@@ -5,9 +5,10 @@
 #include <span>
 #include <string>
 
+#include <plume/scene_error.hpp>
+
 #include "effects/scene/closest_match.hpp"
 #include "effects/scene/json_document.hpp"
-#include "plume/scene_error.hpp"
 
 namespace plume {
 namespace {

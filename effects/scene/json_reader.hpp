@@ -4,10 +4,11 @@
 //   rain.json: /effects/2/generate/count: expected a positive integer, got -5
 // Objects are read through JsonObject, which admits only the keys a schema names and
 // suggests the nearest one for a misspelling.
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>

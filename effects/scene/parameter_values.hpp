@@ -11,13 +11,15 @@
 //   palettes     [[r, g, b], ...], at least one
 //   springs      {"ks": stiffness N/m, "kd": damping N s/m}, both >= 0
 //   indices      [i, ...], non-negative integers
-#include <cstdint>
 #include <nlohmann/json.hpp>
+
+#include <cstdint>
 #include <optional>
 #include <vector>
 
+#include <plume/blend_mode.hpp>
+
 #include "core/vec3.hpp"
-#include "plume/blend_mode.hpp"
 #include "effects/scene/json_reader.hpp"
 #include "emitters/burst.hpp"
 #include "emitters/float_range.hpp"

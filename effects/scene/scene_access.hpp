@@ -2,10 +2,10 @@
 // Plume's own way past the public Scene and EffectDescription to what they hold: the
 // World, the plume program and the scene tests read and build SceneData and EffectSpec;
 // a host sees only the public classes.
+#include <nlohmann/json.hpp>
+
 #include <plume/effect_description.hpp>
 #include <plume/scene.hpp>
-
-#include <nlohmann/json.hpp>
 
 #include "effects/scene/effect_spec.hpp"
 #include "effects/scene/scene_data.hpp"

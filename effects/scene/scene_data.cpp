@@ -8,14 +8,15 @@
 #include <memory>
 #include <string>
 
+#include <plume/scene_error.hpp>
+#include <plume/world_options.hpp>
+
+#include "effects/scene/float3_conversion.hpp"
 #include "effects/scene/json_document.hpp"
 #include "effects/scene/json_reader.hpp"
 #include "effects/scene/named_choice.hpp"
 #include "effects/scene/physics_parsers.hpp"
-#include "plume/scene_error.hpp"
 #include "effects/scene/text_file.hpp"
-#include "plume/world_options.hpp"
-#include "effects/scene/float3_conversion.hpp"
 
 namespace plume {
 namespace {

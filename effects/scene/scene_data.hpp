@@ -14,10 +14,11 @@
 #include <string_view>
 #include <vector>
 
+#include <plume/camera.hpp>
+
 #include "core/forces/force_field.hpp"
 #include "core/integrator.hpp"
 #include "core/plane_collider.hpp"
-#include "plume/camera.hpp"
 #include "effects/scene/effect_spec.hpp"
 #include "effects/world/fault_policy.hpp"
 

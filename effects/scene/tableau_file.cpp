@@ -5,9 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <plume/scene_error.hpp>
+
 #include "effects/scene/json_document.hpp"
 #include "effects/scene/json_reader.hpp"
-#include "plume/scene_error.hpp"
 #include "effects/scene/text_file.hpp"
 
 namespace plume {

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <memory>
 
-#include "plume/scene_error.hpp"
+#include <plume/scene_error.hpp>
 
 namespace plume {
 

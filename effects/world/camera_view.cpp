@@ -1,9 +1,10 @@
 #include "effects/world/camera_view.hpp"
-#include "effects/scene/float3_conversion.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "effects/scene/float3_conversion.hpp"
 
 namespace plume {
 

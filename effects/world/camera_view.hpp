@@ -1,8 +1,9 @@
 #pragma once
 // Whether a sphere can be seen by a camera: inside the cone that holds the view frustum and
 // no farther than a distance.
+#include <plume/camera.hpp>
+
 #include "core/vec3.hpp"
-#include "plume/camera.hpp"
 
 namespace plume {
 

@@ -21,10 +21,11 @@
 #include <string>
 #include <vector>
 
+#include <plume/blend_mode.hpp>
+
 #include "core/integrator.hpp"
-#include "plume/blend_mode.hpp"
-#include "effects/scene/effect_placement.hpp"
 #include "effects/presets/layer_blueprint.hpp"
+#include "effects/scene/effect_placement.hpp"
 #include "systems/particle_system.hpp"
 #include "systems/step_timings.hpp"
 

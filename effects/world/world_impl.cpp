@@ -5,14 +5,15 @@
 #include <limits>
 #include <stdexcept>
 
+#include <plume/scene_error.hpp>
+
 #include "core/pool_hash.hpp"
-#include "effects/scene/float3_conversion.hpp"
-#include "effects/world/pool_view.hpp"
-#include "systems/mechanical_energy.hpp"
-#include "effects/world/camera_view.hpp"
 #include "effects/presets/effect_builder.hpp"
 #include "effects/presets/effect_types.hpp"
-#include "plume/scene_error.hpp"
+#include "effects/scene/float3_conversion.hpp"
+#include "effects/world/camera_view.hpp"
+#include "effects/world/pool_view.hpp"
+#include "systems/mechanical_energy.hpp"
 #include "systems/numerical_guard.hpp"
 
 namespace plume {

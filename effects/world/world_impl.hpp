@@ -25,9 +25,9 @@
 #include "core/forces/force_field.hpp"
 #include "core/integrator.hpp"
 #include "core/plane_collider.hpp"
+#include "effects/scene/scene_data.hpp"
 #include "effects/world/effect.hpp"
 #include "effects/world/fault_policy.hpp"
-#include "effects/scene/scene_data.hpp"
 
 namespace plume {
 

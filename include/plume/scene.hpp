@@ -9,7 +9,6 @@
 // A Scene is a value: copy it to build several Worlds from one file.
 #include <cstddef>
 #include <cstdint>
-
 #include <memory>
 #include <string_view>
 

@@ -5,8 +5,8 @@
 // call are counted in World::events_dropped() rather than allocated for.
 #include <cstdint>
 
-#include <plume/float3.hpp>
 #include <plume/effect_handle.hpp>
+#include <plume/float3.hpp>
 
 namespace plume {
 

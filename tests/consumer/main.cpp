@@ -1,13 +1,13 @@
 // plume_consumer SCENE STEPS [THREADS]: steps a scene through the public API alone
 // (<plume/world.hpp>, Plume::engine) and prints the World's state hash as
 // `plume simulate SCENE --steps STEPS --hash` does, so that CI can compare the two.
-#include <plume/world.hpp>
-
 #include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <string>
 #include <utility>
+
+#include <plume/world.hpp>
 
 int main(int argc, char** argv) {
   if (argc < 3 || argc > 4) {

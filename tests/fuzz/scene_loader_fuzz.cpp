@@ -4,8 +4,9 @@
 #include <cstdint>
 #include <string_view>
 
+#include <plume/scene_error.hpp>
+
 #include "effects/scene/scene_data.hpp"
-#include "plume/scene_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -4,7 +4,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "plume/scene_error.hpp"
+#include <plume/scene_error.hpp>
+
 #include "effects/scene/tableau_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

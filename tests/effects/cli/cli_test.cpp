@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <plume/world.hpp>
+
 #include "tests/effects/plume_program.hpp"
 
 namespace plume {

@@ -11,9 +11,10 @@
 #include <sstream>
 #include <string>
 
+#include <plume/world.hpp>
+
 #include "effects/presets/preset_catalogue.hpp"
 #include "effects/scene/scene_data.hpp"
-#include <plume/world.hpp>
 #include "tests/effects/plume_program.hpp"
 
 namespace plume {

@@ -4,15 +4,15 @@
 
 #include <string>
 
+#include <plume/scene_error.hpp>
 #include <plume/world.hpp>
 
 #include "core/pool_hash.hpp"
 #include "effects/presets/preset_catalogue.hpp"
+#include "effects/presets/smoke_preset.hpp"
+#include "effects/scene/scene_data.hpp"
 #include "emitters/rain_block.hpp"
 #include "systems/particle_system.hpp"
-#include "effects/scene/scene_data.hpp"
-#include "plume/scene_error.hpp"
-#include "effects/presets/smoke_preset.hpp"
 
 namespace plume {
 namespace {

@@ -2,8 +2,6 @@
 // how its size follows distance, how additive and alpha blending combine, that alpha
 // sprites are drawn back to front whatever their order in the pool, that springs and
 // grounds show, and that frames do not depend on the thread count.
-#include "effects/render/renderer.hpp"
-
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
@@ -16,6 +14,7 @@
 #include "core/forces/spring_set.hpp"
 #include "core/plane_collider.hpp"
 #include "effects/render/render_error.hpp"
+#include "effects/render/renderer.hpp"
 #include "effects/scene/float3_conversion.hpp"
 #include "effects/world/pool_view.hpp"
 

@@ -1,8 +1,8 @@
-#include "effects/scene/closest_match.hpp"
-
 #include <gtest/gtest.h>
 
 #include <array>
+
+#include "effects/scene/closest_match.hpp"
 
 namespace plume {
 namespace {

@@ -1,8 +1,8 @@
-#include "effects/scene/json_document.hpp"
-
 #include <gtest/gtest.h>
 
-#include "plume/scene_error.hpp"
+#include <plume/scene_error.hpp>
+
+#include "effects/scene/json_document.hpp"
 
 namespace plume {
 namespace {

@@ -1,9 +1,9 @@
-#include "effects/scene/scene_data.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <variant>
+
+#include "effects/scene/scene_data.hpp"
 
 namespace plume {
 namespace {

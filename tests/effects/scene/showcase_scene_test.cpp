@@ -1,10 +1,9 @@
-#include "effects/scene/showcase_scene.hpp"
-
 #include <gtest/gtest.h>
 
 #include <set>
 #include <string>
 
+#include "effects/scene/showcase_scene.hpp"
 #include "tests/effects/plume_program.hpp"
 
 namespace plume {

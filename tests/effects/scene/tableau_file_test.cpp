@@ -1,12 +1,12 @@
 // Tableau files: a good one loads with its orders found, and every malformed one is
 // rejected with the file, the JSON path and the reason.
-#include "effects/scene/tableau_file.hpp"
-
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "plume/scene_error.hpp"
+#include <plume/scene_error.hpp>
+
+#include "effects/scene/tableau_file.hpp"
 
 namespace plume {
 namespace {

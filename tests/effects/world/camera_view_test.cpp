@@ -1,20 +1,14 @@
 // Whether a sphere is in a camera's view: the cone that holds the frustum, and a distance.
-#include "effects/world/camera_view.hpp"
-
 #include <gtest/gtest.h>
+
+#include "effects/world/camera_view.hpp"
+#include "tests/effects/world/test_cameras.hpp"
 
 namespace plume {
 namespace {
 
-// Looking down -z from z = 10 sees the origin; looking down +z does not.
-Camera looking(float direction) {
-  Camera camera;
-  camera.eye = {0.0f, 2.0f, 10.0f};
-  camera.target = {0.0f, 2.0f, 10.0f - direction};
-  return camera;
-}
-const Camera kTowards = looking(1.0f);
-const Camera kAway = looking(-1.0f);
+using testing_support::kAway;
+using testing_support::kTowards;
 
 TEST(CameraView, SpheresInFrontAreSeenAndThoseBehindOrFarAreNot) {
   EXPECT_TRUE(sphere_in_view(kTowards, 16.0f / 9.0f, Vec3f::Zero(), 1.0f, 1000.0f));

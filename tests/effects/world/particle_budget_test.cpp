@@ -1,6 +1,6 @@
-#include "effects/world/particle_budget.hpp"
-
 #include <gtest/gtest.h>
+
+#include "effects/world/particle_budget.hpp"
 
 namespace plume {
 namespace {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include <plume/world.hpp>
+
 #include "tests/core/allocation_counter.hpp"
 
 namespace plume {
@@ -27,7 +28,6 @@ TEST(StepAllocation, APresetSceneStepsWithoutAllocatingAfterWarmUp) {
   EXPECT_EQ(test_support::heap_allocations() - before, 0u);
   EXPECT_GT(world.slot_stats(0).alive, 1000u);  // the sparks were really there
 }
-
 
 TEST(StepAllocation, AClothUnderImplicitEulerStepsWithoutAllocatingAfterWarmUp) {
   // The first step builds the solver's sparsity pattern and sizes its vectors; after it,

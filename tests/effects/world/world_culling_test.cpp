@@ -4,18 +4,13 @@
 
 #include <plume/world.hpp>
 
+#include "tests/effects/world/test_cameras.hpp"
+
 namespace plume {
 namespace {
 
-// Looking down -z from z = 10 sees the origin; looking down +z does not.
-Camera looking(float direction) {
-  Camera camera;
-  camera.eye = {0.0f, 2.0f, 10.0f};
-  camera.target = {0.0f, 2.0f, 10.0f - direction};
-  return camera;
-}
-const Camera kTowards = looking(1.0f);
-const Camera kAway = looking(-1.0f);
+using testing_support::kAway;
+using testing_support::kTowards;
 
 Scene fire_at_origin() { return parse_scene(R"({"effects": [{"type": "fire", "name": "campfire"}]})", "cull.json"); }
 

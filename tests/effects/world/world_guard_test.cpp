@@ -8,6 +8,7 @@
 
 #include <plume/scene_error.hpp>
 #include <plume/world.hpp>
+
 #include "tests/effects/plume_program.hpp"
 
 namespace plume {

@@ -1,10 +1,9 @@
-#include <plume/world.hpp>
-
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 #include <stdexcept>
 
+#include <plume/world.hpp>
 
 namespace plume {
 namespace {

@@ -2,9 +2,8 @@
 // instances are reused, and what happened is reported as events after the step.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <plume/world.hpp>
