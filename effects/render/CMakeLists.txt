@@ -2,6 +2,7 @@
 # ffmpeg program (found on PATH when a video is asked for, so not a build dependency).
 # OSMesa and libpng stay private: only a program that links Plume::render links them.
 add_library(plume_render STATIC
+  clip_renderer.cpp
   contact_sheet.cpp
   depth_sort.cpp
   gl_context.cpp

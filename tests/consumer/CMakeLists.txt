@@ -15,10 +15,17 @@ set(PLUME_SOURCE_DIR "" CACHE PATH "Plume's sources, to build it here instead of
 if(PLUME_SOURCE_DIR)
   add_subdirectory(${PLUME_SOURCE_DIR} plume)
 else()
-  find_package(Plume 0.2 REQUIRED)
+  find_package(Plume 0.2 REQUIRED COMPONENTS render)
 endif()
 
 add_executable(plume_consumer main.cpp)
 target_compile_options(plume_consumer PRIVATE -Wall -Wextra -pedantic)
 # The engine alone: no renderer, so no OSMesa or libpng in the program.
 target_link_libraries(plume_consumer PRIVATE Plume::engine)
+
+# Clips: Plume::render, as a tool that makes them links it.
+if(TARGET Plume::render)
+  add_executable(plume_consumer_clip clip.cpp)
+  target_compile_options(plume_consumer_clip PRIVATE -Wall -Wextra -pedantic)
+  target_link_libraries(plume_consumer_clip PRIVATE Plume::render)
+endif()

@@ -2,7 +2,8 @@
 # Plume as a game gets it: installs an already-built build folder into a temporary prefix,
 # builds tests/consumer against it with find_package(Plume), and checks that
 #   - the consumer's World state hash equals `plume simulate SCENE --steps N --hash`;
-#   - the consumer, linking Plume::engine alone, links neither OSMesa nor libpng.
+#   - the consumer, linking Plume::engine alone, links neither OSMesa nor libpng;
+#   - a second program, linking Plume::render (COMPONENTS render), draws a frame to a PNG.
 #   tests/consumer/check.sh [BUILD_DIR]     (default build/; .ci/run runs it after the tests)
 # Only the consumer is compiled; the prefix is removed afterwards.
 set -euo pipefail
@@ -31,5 +32,11 @@ if [ "$consumer" != "$cli" ]; then
 fi
 if ldd "$work/build/plume_consumer" | grep -Ei 'osmesa|libpng'; then
   echo "consumer: Plume::engine pulled in the renderer's libraries" >&2
+  exit 1
+fi
+# Plume::render through the package: a frame of the same scene as a 320x180 PNG.
+"$work/build/plume_consumer_clip" "$scene" "$steps" "$work/frame.png"
+if [ "$(head -c 8 "$work/frame.png" | od -An -tx1 | tr -d ' \n')" != "89504e470d0a1a0a" ]; then
+  echo "consumer: Plume::render wrote no PNG" >&2
   exit 1
 fi

@@ -48,6 +48,7 @@ plume_test_binary(plume_effects_tests
   cli/render_command_test.cpp
   cli/output_folder_test.cpp
   scene/showcase_scene_test.cpp
+  render/clip_renderer_test.cpp
   render/contact_sheet_test.cpp
   render/depth_sort_test.cpp
   render/png_file_test.cpp
