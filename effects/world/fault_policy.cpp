@@ -1,14 +1,10 @@
 #include "effects/world/fault_policy.hpp"
 
-#include <cmath>
 #include <cstdio>
 
+#include "effects/scene/float3_conversion.hpp"
+
 namespace plume {
-namespace {
-
-bool finite(const Float3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-}  // namespace
 
 std::string describe(const NumericalFault& f) {
   const ParticleFault& p = f.particle;

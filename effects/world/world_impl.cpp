@@ -66,7 +66,6 @@ WorldOptions checked(WorldOptions options) {
 }
 
 bool finite(const Vec3f& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
-bool finite(const Float3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // Builds its message only on failure: a trigger mid-game allocates nothing.
 void check_trigger(std::string_view effect, Vec3f position, const TriggerOverrides& overrides) {
