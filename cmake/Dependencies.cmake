@@ -24,6 +24,12 @@ endif()
 if(plume_with_accuracy)
   plume_require(Boost 1.74 CONFIG)
 endif()
+# OpenVDB, for the particle caches the program writes (its CMake module ships in Debian's
+# libopenvdb-dev, beside the library).
+if(plume_with_cli)
+  list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
+  plume_require(OpenVDB)
+endif()
 if(PLUME_BUILD_TESTS)
   plume_require(GTest)
 endif()

@@ -11,6 +11,7 @@ add_executable(plume
   csv_dump.cpp
   effects_command.cpp
   option_values.cpp
+  particle_cache_writer.cpp
   render_arguments.cpp
   render_command.cpp
   render_progress.cpp
@@ -20,6 +21,6 @@ add_executable(plume
   stability_report.cpp
   usage.cpp
   work_precision_plot.cpp)
-target_link_libraries(plume PRIVATE Plume::render plume::accuracy plume::engine_internals)
+target_link_libraries(plume PRIVATE Plume::render plume::accuracy plume::cache plume::engine_internals)
 target_compile_definitions(plume PRIVATE PLUME_VERSION="${PROJECT_VERSION}")
 set_target_properties(plume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

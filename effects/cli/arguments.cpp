@@ -32,7 +32,7 @@ Integrator integrator_value(std::string_view /*option*/, std::string_view text) 
 
 using Option = OptionSpec<SimulateOptions>;
 
-constexpr std::array<Option, 8> kSimulateOptions = {{
+constexpr std::array<Option, 11> kSimulateOptions = {{
     {"--steps", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.steps = unsigned_value(n, v); }},
     {"--threads", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.threads = threads_value(n, v); }},
     {"--integrator", true,
@@ -48,6 +48,19 @@ constexpr std::array<Option, 8> kSimulateOptions = {{
      [](SimulateOptions& o, std::string_view n, std::string_view v) { o.dump_every = positive_value(n, v); }},
     {"--report-every", true,
      [](SimulateOptions& o, std::string_view n, std::string_view v) { o.report_every = positive_value(n, v); }},
+    {"--cache", true,
+     [](SimulateOptions& o, std::string_view n, std::string_view v) {
+       if (v.empty()) throw UsageError(std::string(n) + ": expected a folder");
+       o.cache = std::string(v);
+     }},
+    {"--cache-format", true,
+     [](SimulateOptions& o, std::string_view n, std::string_view v) {
+       const auto format = parse_cache_format(v);
+       if (!format) throw UsageError(std::string(n) + ": expected vdb, ply or vtk, got " + quoted(v));
+       o.cache_format = *format;
+     }},
+    {"--cache-every", true,
+     [](SimulateOptions& o, std::string_view n, std::string_view v) { o.cache_every = positive_value(n, v); }},
 }};
 
 Command parse_simulate(std::span<const std::string_view> args) {
@@ -61,6 +74,8 @@ Command parse_simulate(std::span<const std::string_view> args) {
   if (!read) return HelpRequest{};
   if (!have_scene) throw UsageError("simulate needs a scene file (see plume --help)");
   if (options.dump_every && !options.dump) throw UsageError("--dump-every needs --dump FILE.csv");
+  if (options.cache_every && !options.cache) throw UsageError("--cache-every needs --cache DIR");
+  if (options.cache_format && !options.cache) throw UsageError("--cache-format needs --cache DIR");
   return options;
 }
 

@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "core/integrator.hpp"
+#include "effects/cache/cache_format.hpp"
 #include "effects/cli/accuracy_arguments.hpp"
 #include "effects/cli/render_arguments.hpp"
 
@@ -29,6 +30,9 @@ struct SimulateOptions {
   std::optional<std::string> dump;        // CSV file
   std::optional<std::uint64_t> dump_every;  // with dump: every K steps, and the last
   std::optional<std::uint64_t> report_every;  // print stretch, energy and finiteness every K steps
+  std::optional<std::string> cache;           // folder of per-frame particle caches
+  std::optional<CacheFormat> cache_format;   // with cache: vdb (the default), ply or vtk
+  std::optional<std::uint64_t> cache_every;   // with cache: every K steps (default: one frame's steps)
 };
 
 // plume effects: the presets and their parameters.

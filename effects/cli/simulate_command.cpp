@@ -4,6 +4,7 @@
 #include <tbb/info.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -13,12 +14,19 @@
 
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/csv_dump.hpp"
+#include "effects/cli/particle_cache_writer.hpp"
 #include "effects/cli/report_format.hpp"
 #include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/stability_report.hpp"
 
 namespace plume::cli {
 namespace {
+
+// The steps between cached frames: as given, else those of one frame at the scene's rate.
+std::uint64_t cache_interval(const SimulateOptions& options, const World& world) {
+  if (options.cache_every) return *options.cache_every;
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / (world.fps() * world.dt()))));
+}
 
 // Milliseconds per step of `seconds` spent over `steps` steps.
 double per_step_ms(double seconds, std::size_t steps) {
@@ -77,7 +85,7 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
   if (options.dt) scene.set_dt(*options.dt);
   if (options.integrator) scene.set_integrator(name(*options.integrator));
   // Phases are timed only for the summary: their clock reads cost a little.
-  const bool summary = !options.hash && !options.dump;
+  const bool summary = !options.hash && !options.dump && !options.cache;
   const WorldOptions world_options{.threads = options.threads.value_or(scene.threads()), .measure_phases = summary};
 
   // Opened before the world is built, so a bad output path fails before any work.
@@ -94,6 +102,10 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
   if (dump_file) dump.emplace(dump_file->stream());
   const std::uint64_t every = options.dump_every.value_or(0);
   if (dump && every != 0) dump->write_state(world);
+  std::optional<ParticleCacheWriter> cache;
+  if (options.cache) cache.emplace(*options.cache, options.cache_format.value_or(CacheFormat::vdb));
+  const std::uint64_t cache_every = cache_interval(options, world);
+  if (cache) cache->write(world, 0);
   std::optional<StabilityReport> report;
   if (options.report_every) {
     report.emplace(out, world);
@@ -106,6 +118,7 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
     world.step();
     stop_on_fault(world, faults_seen);
     if (dump && every != 0 && world.steps_taken() % every == 0) dump->write_state(world);
+    if (cache && world.steps_taken() % cache_every == 0) cache->write(world, world.steps_taken() / cache_every);
     if (report && world.steps_taken() % *options.report_every == 0) report->write(world);
   }
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;

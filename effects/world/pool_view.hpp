@@ -23,6 +23,7 @@ inline ParticleView pool_view(const ParticlePool& pool, BlendMode blend = BlendM
   view.blue = live(Attribute::blue);
   view.alpha = live(Attribute::alpha);
   view.size = live(Attribute::size);
+  view.age = live(Attribute::age);
   view.id = {pool.serial(), pool.alive()};
   return view;
 }

@@ -21,6 +21,7 @@ struct ParticleView {
   std::span<const float> x, y, z;     // m
   std::span<const float> vx, vy, vz;  // m/s: draw at x + alpha dt v to interpolate (World::interpolation)
   std::span<const float> red, green, blue, alpha, size;
+  std::span<const float> age;  // s lived; empty where the layer's particles do not age
   // Each particle's id, unique in its layer for the effect's whole run and in spawn order:
   // what a host keys trails or sounds by, since compaction moves particles between slots.
   std::span<const std::uint64_t> id;

@@ -47,13 +47,14 @@ plume_test_binary(plume_effects_tests
   cli/accuracy_command_test.cpp
   cli/render_command_test.cpp
   cli/output_folder_test.cpp
+  cli/particle_cache_test.cpp
   scene/showcase_scene_test.cpp
   render/clip_renderer_test.cpp
   render/contact_sheet_test.cpp
   render/depth_sort_test.cpp
   render/png_file_test.cpp
   render/renderer_test.cpp)
-target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals Plume::render)
+target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals Plume::render OpenVDB::openvdb)
 # allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
 target_link_options(plume_effects_tests PRIVATE "LINKER:--wrap=malloc")
 # The end-to-end tests run the built program on the example scenes.

@@ -1,0 +1,94 @@
+#include "effects/cli/particle_cache_writer.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+#include "effects/cache/ply_cache.hpp"
+#include "effects/cache/vdb_cache.hpp"
+#include "effects/cli/atomic_output_file.hpp"
+
+namespace plume::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// An effect's name as a file name: letters, digits, '-', '_' and '.' kept, the rest '_'.
+std::string file_stem(std::string_view effect) {
+  std::string stem(effect);
+  for (char& c : stem) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+                       c == '_' || c == '.';
+    if (!plain) c = '_';
+  }
+  return stem;
+}
+
+}  // namespace
+
+ParticleCacheWriter::ParticleCacheWriter(fs::path folder, CacheFormat format)
+    : folder_(std::move(folder)), format_(format) {
+  std::error_code error;
+  fs::create_directories(folder_, error);
+  if (error || !fs::is_directory(folder_)) {
+    throw OutputError("cannot write the cache folder \"" + folder_.string() + "\": " +
+                      (error ? error.message() : std::string("not a folder")));
+  }
+}
+
+std::string ParticleCacheWriter::file_name(std::string_view effect, std::uint64_t frame) const {
+  std::string number = std::to_string(frame);
+  if (number.size() < 4) number.insert(0, 4 - number.size(), '0');
+  return file_stem(effect) + "." + number + "." + std::string(extension(format_));
+}
+
+void ParticleCacheWriter::write(const World& world, std::uint64_t frame) {
+  // Every effect has a file each frame, an empty one while it has no live particles, so a
+  // sequence has no gaps; an effect's layers come in the order the World lists them.
+  std::vector<std::string> effects;
+  for (std::size_t slot = 0; slot < world.slot_count(); ++slot) {
+    const std::string name(world.slot_stats(slot).name);
+    if (std::find(effects.begin(), effects.end(), name) == effects.end()) effects.push_back(name);
+  }
+  for (const std::string& effect : effects) {
+    frame_.reset(effect, world.time(), world.steps_taken());
+    for (const ParticleView& view : world.particles()) {
+      if (view.effect_name == effect) frame_.append(view);
+    }
+    write_frame(frame_, frame);
+  }
+}
+
+void ParticleCacheWriter::write_frame(const CacheFrame& frame, std::uint64_t number) {
+  const std::string name = file_name(frame.effect, number);
+  AtomicOutputFile file(folder_ / name);
+  switch (format_) {
+    case CacheFormat::ply: write_ply(frame, file.stream()); break;
+    case CacheFormat::vtk: write_vtp(frame, file.stream()); break;
+    case CacheFormat::vdb:
+      // OpenVDB writes the file itself, at the temporary's path; the stream stays empty.
+      try {
+        write_vdb(frame, file.temporary_path());
+      } catch (const std::runtime_error& error) {
+        throw OutputError("cannot write \"" + (folder_ / name).string() + "\": " + error.what());
+      }
+      break;
+  }
+  file.commit();
+  if (format_ != CacheFormat::vtk) return;
+
+  auto index = std::find_if(indexes_.begin(), indexes_.end(), [&](const Index& i) { return i.effect == frame.effect; });
+  if (index == indexes_.end()) index = indexes_.insert(indexes_.end(), Index{frame.effect, {}});
+  index->entries.push_back({name, frame.time});
+  write_index(*index);
+}
+
+void ParticleCacheWriter::write_index(const Index& index) {
+  AtomicOutputFile file(folder_ / (file_stem(index.effect) + ".pvd"));
+  write_pvd(index.entries, file.stream());
+  file.commit();
+}
+
+}  // namespace plume::cli

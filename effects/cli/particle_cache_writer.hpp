@@ -1,0 +1,47 @@
+#pragma once
+// ParticleCacheWriter: `plume simulate --cache DIR` — a file per effect per cached frame,
+// DIR/<effect>.<frame>.<vdb|ply|vtp> (frame numbers of at least four digits), each written
+// under a temporary name and renamed into place whole; for VTK also DIR/<effect>.pvd, the
+// collection ParaView opens as one time series, rewritten after every frame so that it
+// lists exactly the frames on disk.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <plume/world.hpp>
+
+#include "effects/cache/cache_format.hpp"
+#include "effects/cache/cache_frame.hpp"
+#include "effects/cache/vtk_cache.hpp"
+
+namespace plume::cli {
+
+class ParticleCacheWriter {
+ public:
+  // Creates `folder` if it is missing; throws OutputError when it cannot.
+  ParticleCacheWriter(std::filesystem::path folder, CacheFormat format);
+
+  // Writes frame `frame` of every effect in `world`, as it is now. Throws OutputError.
+  void write(const World& world, std::uint64_t frame);
+
+  // The file of `effect` at `frame`: "smoke.0012.ply".
+  [[nodiscard]] std::string file_name(std::string_view effect, std::uint64_t frame) const;
+
+ private:
+  struct Index {
+    std::string effect;
+    std::vector<PvdEntry> entries;
+  };
+
+  void write_frame(const CacheFrame& frame, std::uint64_t number);
+  void write_index(const Index& index);
+
+  std::filesystem::path folder_;
+  CacheFormat format_;
+  CacheFrame frame_;
+  std::vector<Index> indexes_;  // VTK only: each effect's frames so far
+};
+
+}  // namespace plume::cli
