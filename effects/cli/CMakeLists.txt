@@ -14,9 +14,11 @@ add_executable(plume
   render_arguments.cpp
   render_command.cpp
   render_progress.cpp
+  run_owner.cpp
   simulate_command.cpp
   simulation_fault.cpp
   staging_folder.cpp
+  stop_request.cpp
   stability_report.cpp
   usage.cpp
   work_precision_plot.cpp)

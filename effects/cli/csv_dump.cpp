@@ -1,8 +1,12 @@
 #include "effects/cli/csv_dump.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <numeric>
+
+#include "effects/cli/atomic_output_file.hpp"
 
 namespace plume::cli {
 namespace {
@@ -19,7 +23,7 @@ void append(std::string& out, Number value) {
 
 }  // namespace
 
-CsvDump::CsvDump(std::FILE* stream) : stream_(stream) {
+CsvDump::CsvDump(std::FILE* stream, std::filesystem::path name) : stream_(stream), name_(std::move(name)) {
   buffer_ = "step,time,effect,id,x,y,z,vx,vy,vz\n";
   flush();
 }
@@ -60,9 +64,12 @@ void CsvDump::write_layer(const std::string& prefix, const std::string& label, c
   }
 }
 
-// Write errors stick to the stream; AtomicOutputFile::commit() reports them.
+// A failed write stops the run there, with the reason (a full disk, a file size limit)
+// while errno still holds it.
 void CsvDump::flush() {
-  std::fwrite(buffer_.data(), 1, buffer_.size(), stream_);
+  if (std::fwrite(buffer_.data(), 1, buffer_.size(), stream_) != buffer_.size()) {
+    throw OutputError("cannot write \"" + name_.string() + "\": " + std::strerror(errno));
+  }
   buffer_.clear();
 }
 

@@ -7,6 +7,7 @@
 // that reads back to the same bits (std::to_chars).
 #include <cstddef>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,10 +17,11 @@ namespace plume::cli {
 
 class CsvDump {
  public:
-  // Writes the header line to `stream`.
-  explicit CsvDump(std::FILE* stream);
+  // Writes the header line to `stream`, the file `name`.
+  CsvDump(std::FILE* stream, std::filesystem::path name);
 
-  // Appends the world's current state.
+  // Appends the world's current state; a failed write throws OutputError naming the file
+  // and the reason.
   void write_state(const World& world);
 
  private:
@@ -28,6 +30,7 @@ class CsvDump {
   void flush();
 
   std::FILE* stream_;
+  std::filesystem::path name_;
   std::string buffer_;
   std::vector<std::size_t> order_;
 };

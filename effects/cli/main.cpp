@@ -1,6 +1,7 @@
 // The plume program: parses the command line, runs the command, and turns every failure
 // into one line on stderr and an exit status (0 success, 1 runtime failure, 2 bad usage
-// or bad input, 3 a simulation the numerical guard stopped).
+// or bad input, 3 a simulation the numerical guard stopped, 128 + n stopped by signal n:
+// SIGTERM, SIGINT or SIGHUP).
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -19,6 +20,7 @@
 #include "effects/cli/render_command.hpp"
 #include "effects/cli/simulate_command.hpp"
 #include "effects/cli/simulation_fault.hpp"
+#include "effects/cli/stop_request.hpp"
 #include "effects/cli/usage.hpp"
 #include "effects/cli/usage_error.hpp"
 
@@ -28,6 +30,7 @@ constexpr int kSuccess = 0;
 constexpr int kRuntimeFailure = 1;
 constexpr int kBadInput = 2;
 constexpr int kSimulationFault = 3;
+constexpr int kStoppedBySignal = 128;
 
 // "plume: <message>" on one line: control characters from file or option text are
 // shown escaped rather than breaking the line.
@@ -46,6 +49,15 @@ int report(std::string_view message, int status) {
   return status;
 }
 
+// A failure while a stop was pending (ffmpeg, killed by the same signal, stopped taking
+// frames) is the stop: the run was ending anyway, and has cleaned up the same way.
+int report_failure(std::string_view message, int status) {
+  if (const int signal = plume::cli::stop_signal(); signal != 0) {
+    return report(plume::cli::StopRequested(signal).what(), kStoppedBySignal + signal);
+  }
+  return report(message, status);
+}
+
 struct Dispatch {
   int operator()(const plume::cli::HelpRequest&) const {
     std::fputs(plume::cli::usage_text().c_str(), stdout);
@@ -55,7 +67,10 @@ struct Dispatch {
     std::fputs(plume::cli::version_text().c_str(), stdout);
     return kSuccess;
   }
+  // The commands that write outputs stop between steps or frames on a signal; the others
+  // keep the signals' default actions.
   int operator()(const plume::cli::SimulateOptions& options) const {
+    plume::cli::install_stop_handlers();
     plume::cli::simulate(options, stdout);
     return kSuccess;
   }
@@ -72,6 +87,7 @@ struct Dispatch {
     return kSuccess;
   }
   int operator()(const plume::cli::RenderOptions& options) const {
+    plume::cli::install_stop_handlers();
     plume::cli::render(options, stdout);
     return kSuccess;
   }
@@ -89,13 +105,15 @@ int main(int argc, char** argv) {
     return report(e.what(), kBadInput);
   } catch (const plume::SceneError& e) {
     return report(e.what(), kBadInput);
+  } catch (const plume::cli::StopRequested& e) {
+    return report(e.what(), kStoppedBySignal + e.signal());
   } catch (const plume::cli::SimulationFault& e) {
-    return report(e.what(), kSimulationFault);
+    return report_failure(e.what(), kSimulationFault);
   } catch (const plume::cli::OutputError& e) {
-    return report(e.what(), kRuntimeFailure);
+    return report_failure(e.what(), kRuntimeFailure);
   } catch (const std::bad_alloc&) {
-    return report("out of memory", kRuntimeFailure);
+    return report_failure("out of memory", kRuntimeFailure);
   } catch (const std::exception& e) {
-    return report(e.what(), kRuntimeFailure);
+    return report_failure(e.what(), kRuntimeFailure);
   }
 }

@@ -22,6 +22,7 @@
 #include "effects/cli/render_progress.hpp"
 #include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/staging_folder.hpp"
+#include "effects/cli/stop_request.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/render/contact_sheet.hpp"
 #include "effects/render/png_file.hpp"
@@ -135,6 +136,8 @@ void render(const RenderOptions& options, std::FILE* out) {
   for (std::uint64_t i = 0; i < frames; ++i) refuse_existing(names(i), options.force);
   if (options.video) refuse_existing(*options.video, options.force);
   if (options.contact_sheet) refuse_existing(*options.contact_sheet, options.force);
+  if (options.video) AtomicOutputFile::remove_abandoned_temporaries(*options.video);
+  if (options.contact_sheet) AtomicOutputFile::remove_abandoned_temporaries(*options.contact_sheet);
   std::optional<AtomicOutputFile> video_file, sheet_file;
   if (options.video) video_file.emplace(*options.video);
   if (options.contact_sheet) sheet_file.emplace(*options.contact_sheet);
@@ -167,6 +170,7 @@ void render(const RenderOptions& options, std::FILE* out) {
   const auto start = Clock::now();
   std::size_t faults_seen = 0;
   for (std::uint64_t i = 0; i < frames; ++i) {
+    stop_if_requested();
     auto t = Clock::now();
     world.advance(frame_dt);
     stop_on_fault(world, faults_seen);
@@ -182,7 +186,7 @@ void render(const RenderOptions& options, std::FILE* out) {
     t = Clock::now();
     const fs::path staged = staging.staged(names.file_name(i));
     AtomicOutputFile frame_file(staged);
-    write_png(frame_file.stream(), *image, staged);
+    write_png(frame_file.stream(), *image, names(i));
     frame_file.commit();
     if (video) video->write(*image);
     if (sheet) sheet->add(i, *image);
@@ -193,6 +197,8 @@ void render(const RenderOptions& options, std::FILE* out) {
 
   if (video) video->finish();
   if (sheet) write_png(sheet_file->stream(), sheet->image(), *options.contact_sheet);
+  // The last chance to stop: from here on the outputs appear.
+  stop_if_requested();
   for (std::uint64_t i = 0; i < frames; ++i) staging.publish(names.file_name(i));
   if (video_file) video_file->commit();
   if (sheet_file) sheet_file->commit();

@@ -16,6 +16,7 @@
 #include "effects/cli/report_format.hpp"
 #include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/stability_report.hpp"
+#include "effects/cli/stop_request.hpp"
 
 namespace plume::cli {
 namespace {
@@ -82,7 +83,10 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
 
   // Opened before the world is built, so a bad output path fails before any work.
   std::optional<AtomicOutputFile> dump_file;
-  if (options.dump) dump_file.emplace(*options.dump);
+  if (options.dump) {
+    AtomicOutputFile::remove_abandoned_temporaries(*options.dump);
+    dump_file.emplace(*options.dump);
+  }
 
   // The program owns the process, so it lets the arena have every thread asked for, even
   // beyond the core count (oversubscribed, but as requested and without TBB's warning).
@@ -91,7 +95,7 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
                                                                            tbb::info::default_concurrency())));
   World world(std::move(scene), world_options);
   std::optional<CsvDump> dump;
-  if (dump_file) dump.emplace(dump_file->stream());
+  if (dump_file) dump.emplace(dump_file->stream(), *options.dump);
   const std::uint64_t every = options.dump_every.value_or(0);
   if (dump && every != 0) dump->write_state(world);
   std::optional<StabilityReport> report;
@@ -103,6 +107,7 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
   const auto start = std::chrono::steady_clock::now();
   std::size_t faults_seen = 0;
   for (std::uint64_t i = 0; i < steps; ++i) {
+    stop_if_requested();
     world.step();
     stop_on_fault(world, faults_seen);
     if (dump && every != 0 && world.steps_taken() % every == 0) dump->write_state(world);
@@ -113,6 +118,7 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
 
   // The final state, unless the last periodic snapshot was it.
   if (dump && (every == 0 || world.steps_taken() % every != 0)) dump->write_state(world);
+  stop_if_requested();
   if (dump_file) dump_file->commit();
 
   if (options.hash) std::fprintf(out, "state-hash: %s\n", world.state_hash().c_str());

@@ -1,5 +1,8 @@
 #include "effects/cli/staging_folder.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -10,12 +13,30 @@
 
 namespace plume::cli {
 
+namespace {
+
+constexpr const char* kPrefix = ".plume-staging.";
+
+}  // namespace
+
 StagingFolder::StagingFolder(std::filesystem::path folder) : folder_(std::move(folder)) {
-  std::string name = (folder_ / ".plume-staging.XXXXXX").string();
-  if (mkdtemp(name.data()) == nullptr) {
-    throw OutputError("cannot write into folder \"" + folder_.string() + "\": " + std::strerror(errno));
-  }
+  remove_abandoned(folder_, kPrefix, "folder \"" + folder_.string() + "\"");
+  std::string name = (folder_ / (kPrefix + owner_tag() + ".XXXXXX")).string();
+  if (mkdtemp(name.data()) == nullptr) fail_to_write();
   staging_ = name;
+  const int fd = open(name.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const bool locked = fd >= 0 && lock_.lock(fd);
+  const int error = errno;
+  if (fd >= 0) close(fd);
+  if (!locked) {
+    rmdir(name.c_str());
+    errno = error;
+    fail_to_write();
+  }
+}
+
+void StagingFolder::fail_to_write() const {
+  throw OutputError("cannot write into folder \"" + folder_.string() + "\": " + std::strerror(errno));
 }
 
 StagingFolder::~StagingFolder() {

@@ -5,15 +5,22 @@
 // publish() removes the folder with everything in it, so no partial set is left behind and
 // files already under those names stay as they were. Creating it up front also proves the
 // output folder writable before any work.
+//
+// The folder is named for its owner and locked while it runs (run_owner.hpp): staging
+// folders that killed runs left in the output folder are removed first, and a folder
+// another run is staging into is refused.
 #include <filesystem>
 #include <string>
+
+#include "effects/cli/run_owner.hpp"
 
 namespace plume::cli {
 
 class StagingFolder {
  public:
-  // Creates "<folder>/.plume-staging.XXXXXX"; throws OutputError naming `folder` when it
-  // cannot (no permission, a read-only file system).
+  // Removes abandoned staging folders in `folder`, then creates
+  // "<folder>/.plume-staging.<host>-<pid>.XXXXXX"; throws OutputError naming `folder` when
+  // it cannot (no permission, a read-only file system, another run staging there).
   explicit StagingFolder(std::filesystem::path folder);
   ~StagingFolder();
   StagingFolder(const StagingFolder&) = delete;
@@ -25,8 +32,11 @@ class StagingFolder {
   void publish(const std::string& name) const;
 
  private:
+  [[noreturn]] void fail_to_write() const;
+
   std::filesystem::path folder_;
   std::filesystem::path staging_;
+  OwnerLock lock_;
 };
 
 }  // namespace plume::cli

@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -26,6 +27,18 @@ extern "C" void on_png_error(png_structp png, png_const_charp text) {
 
 extern "C" void on_png_warning(png_structp, png_const_charp) {}
 
+// Writes through stdio itself rather than libpng's png_init_io(), whose failure says only
+// "Write Error": a short write is reported with the OS's reason while errno holds it.
+extern "C" void on_png_write(png_structp png, png_bytep data, png_size_t size) {
+  if (std::fwrite(data, 1, size, static_cast<std::FILE*>(png_get_io_ptr(png))) != size) {
+    png_error(png, std::strerror(errno));
+  }
+}
+
+extern "C" void on_png_flush(png_structp png) {
+  if (std::fflush(static_cast<std::FILE*>(png_get_io_ptr(png))) != 0) png_error(png, std::strerror(errno));
+}
+
 // libpng reports errors by longjmp back here: this function holds no object with a
 // destructor, so the jump skips nothing. Returns false with `message` set on failure.
 bool encode(std::FILE* file, const Image& image, char* message) {
@@ -36,7 +49,7 @@ bool encode(std::FILE* file, const Image& image, char* message) {
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_init_io(png, file);
+  png_set_write_fn(png, file, on_png_write, on_png_flush);
   png_set_compression_level(png, kCompressionLevel);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -51,7 +64,13 @@ bool encode(std::FILE* file, const Image& image, char* message) {
 
 void write_png(std::FILE* file, const Image& image, const std::filesystem::path& name) {
   char message[kMessageSize] = "out of memory";
-  if (!encode(file, image, message)) throw RenderError("cannot write PNG \"" + name.string() + "\": " + message);
+  bool written = encode(file, image, message);
+  // What stdio still buffers goes now, so a full disk is this function's error too.
+  if (written && std::fflush(file) != 0) {
+    std::snprintf(message, kMessageSize, "%s", std::strerror(errno));
+    written = false;
+  }
+  if (!written) throw RenderError("cannot write PNG \"" + name.string() + "\": " + message);
 }
 
 Image read_png(const std::filesystem::path& path) {

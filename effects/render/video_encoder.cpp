@@ -1,7 +1,8 @@
 #include "effects/render/video_encoder.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,8 +17,6 @@
 #include "effects/render/program_on_path.hpp"
 #include "effects/render/render_error.hpp"
 
-extern char** environ;
-
 namespace plume {
 namespace {
 
@@ -28,6 +27,47 @@ int wait_for(pid_t pid) {
     if (errno != EINTR) return -1;
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Runs ffmpeg with `input` as its standard input and `messages` as its standard error; its
+// process id, or -1 with errno set. Forked by hand rather than posix_spawn() for two things
+// only a child can do to itself before exec:
+//  - a process group of its own, so Ctrl-C at the terminal reaches this program alone,
+//    which then stops ffmpeg, rather than ffmpeg closing the video first;
+//  - SIGKILL when this program dies (PR_SET_PDEATHSIG), so a killed run leaves no encoder
+//    behind that would create the video's file after the next run has cleared the debris.
+// Between fork and exec the child calls only async-signal-safe functions.
+pid_t start_ffmpeg(char* const argv[], int input, int messages) {
+  int report[2];  // the child's exec error, if any; closed unread by a successful exec
+  if (pipe2(report, O_CLOEXEC) != 0) return -1;
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);  // the parent died before the line above
+    if (dup2(input, STDIN_FILENO) >= 0 && dup2(messages, STDERR_FILENO) >= 0) execvp(argv[0], argv);
+    const int error = errno;
+    (void)!write(report[1], &error, sizeof error);
+    _exit(127);
+  }
+  const int fork_error = errno;
+  close(report[1]);
+  if (pid < 0) {
+    close(report[0]);
+    errno = fork_error;
+    return -1;
+  }
+  setpgid(pid, 0);  // also here, so the group exists whichever of the two runs first
+  int exec_error = 0;
+  ssize_t got;
+  while ((got = read(report[0], &exec_error, sizeof exec_error)) < 0 && errno == EINTR) {
+  }
+  close(report[0]);
+  if (got <= 0) return pid;
+  wait_for(pid);
+  errno = exec_error;
+  return -1;
 }
 
 }  // namespace
@@ -44,7 +84,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& output, int width, int h
   char size[32], rate[32];
   std::snprintf(size, sizeof size, "%dx%d", width, height);
   std::snprintf(rate, sizeof rate, "%.9g", fps);
-  std::vector<std::string> words = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo",
+  std::vector<std::string> words = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-xerror", "-y", "-f", "rawvideo",
                                     "-pix_fmt", "rgb24", "-video_size", size, "-framerate", rate, "-i", "pipe:0",
                                     "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
                                     "-crf", "20", "-movflags", "+faststart", "-f", "mp4", output.string()};
@@ -52,27 +92,50 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& output, int width, int h
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
 
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  // The child's standard input is its end of the pair (dup2 clears close-on-exec).
-  posix_spawn_file_actions_adddup2(&actions, ends[1], STDIN_FILENO);
-  const int error = posix_spawnp(&pid_, "ffmpeg", &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(ends[1]);
-  if (error != 0) {
+  // ffmpeg's messages go to a file of no name, read back for the reason when it fails.
+  messages_ = std::tmpfile();
+  if (messages_ == nullptr || fcntl(fileno(messages_), F_SETFD, FD_CLOEXEC) != 0) {
+    const int error = errno;
+    if (messages_ != nullptr) std::fclose(messages_);
+    messages_ = nullptr;
     close(ends[0]);
-    pid_ = -1;
+    close(ends[1]);
+    throw RenderError(std::string("cannot start ffmpeg: ") + std::strerror(error));
+  }
+  pid_ = start_ffmpeg(argv.data(), ends[1], fileno(messages_));
+  const int error = errno;
+  close(ends[1]);
+  if (pid_ < 0) {
+    close(ends[0]);
+    std::fclose(messages_);
+    messages_ = nullptr;
     throw RenderError(std::string("cannot start ffmpeg: ") + std::strerror(error));
   }
   socket_ = ends[0];
 }
 
+// An unfinished video is abandoned: ffmpeg is killed outright, not asked to close the file.
 VideoEncoder::~VideoEncoder() {
   if (socket_ >= 0) close(socket_);
   if (pid_ > 0) {
-    kill(pid_, SIGTERM);
+    kill(pid_, SIGKILL);
     wait_for(pid_);
   }
+  if (messages_ != nullptr) std::fclose(messages_);
+}
+
+std::string VideoEncoder::last_message() const {
+  std::string text, line;
+  std::rewind(messages_);
+  for (int c; (c = std::fgetc(messages_)) != EOF;) {
+    if (c == '\n') {
+      if (!line.empty()) text = line;
+      line.clear();
+    } else {
+      line += static_cast<char>(c);
+    }
+  }
+  return line.empty() ? text : line;
 }
 
 void VideoEncoder::write(const Image& frame) {
@@ -85,11 +148,24 @@ void VideoEncoder::write(const Image& frame) {
     const ssize_t sent = send(socket_, data, left, MSG_NOSIGNAL);
     if (sent < 0) {
       if (errno == EINTR) continue;
-      throw RenderError(std::string("ffmpeg stopped taking frames: ") + std::strerror(errno));
+      const std::string reason = std::strerror(errno);
+      close(socket_);
+      socket_ = -1;
+      const int status = wait_for(pid_);
+      pid_ = -1;
+      throw RenderError("ffmpeg stopped taking frames: " + reason + failure(status));
     }
     data += sent;
     left -= static_cast<std::size_t>(sent);
   }
+}
+
+std::string VideoEncoder::failure(int status) const {
+  std::string text = status < 0    ? " (killed by a signal)"
+                     : status > 0 ? " (exit status " + std::to_string(status) + ")"
+                                  : "";
+  if (const std::string message = last_message(); !message.empty()) text += ": " + message;
+  return text;
 }
 
 void VideoEncoder::finish() {
@@ -97,7 +173,11 @@ void VideoEncoder::finish() {
   socket_ = -1;
   const int status = wait_for(pid_);
   pid_ = -1;
-  if (status != 0) throw RenderError("ffmpeg failed to encode the video (exit status " + std::to_string(status) + ")");
+  // -xerror makes a failed write of the file an exit status; at -loglevel error any
+  // message is an error too, in case an ffmpeg still exits 0 after one.
+  if (status != 0 || !last_message().empty()) {
+    throw RenderError("ffmpeg failed to encode the video" + failure(status));
+  }
 }
 
 }  // namespace plume

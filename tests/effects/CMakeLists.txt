@@ -47,6 +47,8 @@ plume_test_binary(plume_effects_tests
   cli/accuracy_command_test.cpp
   cli/render_command_test.cpp
   cli/output_folder_test.cpp
+  cli/interrupted_run_test.cpp
+  cli/write_failure_test.cpp
   scene/showcase_scene_test.cpp
   render/clip_renderer_test.cpp
   render/contact_sheet_test.cpp

@@ -2,16 +2,21 @@
 // Runs the plume program as a user would, from a scratch folder of the test's own, and
 // collects its exit status and output: the shared ground of the end-to-end CLI tests.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+extern char** environ;
 
 namespace plume::testing_support {
 
@@ -35,10 +40,15 @@ inline std::vector<std::string> lines_of(const std::string& text) {
 inline std::string scene_path(const std::string& name) { return std::string(PLUME_SCENES_DIR) + "/" + name; }
 
 struct ProgramRun {
-  int status = -1;
+  int status = -1;  // the exit status, or -1 when the program died of a signal
   std::string out;
   std::string err;
 };
+
+// The unprivileged user the permission tests run the program as when they run as root,
+// for whom a read-only folder is read-only (CI runs as root).
+constexpr uid_t kNobody = 65534;
+inline bool running_as_root() { return geteuid() == 0; }
 
 // Each test gets an empty folder, named after the suite, the test and the process, with a
 // work/ folder inside for the files the program writes.
@@ -53,13 +63,57 @@ class PlumeProgram : public testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // Runs plume with `args` (shell words), after `environment` (shell assignments).
+  // Runs plume with `args` (shell words), after `environment` (shell assignments, or shell
+  // commands ending in ';' that set up the process: "ulimit -f 4;").
   ProgramRun plume(const std::string& args, const std::string& environment = "") const {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command = environment + " '" + PLUME_EXECUTABLE + "' " + args + " >'" + out.string() +
-                                "' 2>'" + err.string() + "'";
-    const int raw = std::system(command.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
+    const int raw = std::system(command(args, environment).c_str());
+    return collect(raw);
+  }
+
+  // plume as an unprivileged user: as root, under setpriv as nobody, who owns the scratch
+  // folder, so that only the permissions a test sets decide what it may write.
+  ProgramRun plume_unprivileged(const std::string& args) const {
+    if (!running_as_root()) return plume(args);
+    fs::path folder = dir_ / "work";
+    for (fs::path f = folder; f != dir_.parent_path(); f = f.parent_path()) {
+      if (chown(f.c_str(), kNobody, kNobody) != 0) ADD_FAILURE() << "cannot hand " << f << " to nobody";
+    }
+    return plume(args, "setpriv --reuid=" + std::to_string(kNobody) + " --regid=" + std::to_string(kNobody) +
+                           " --clear-groups");
+  }
+
+  // Starts plume with `args` and returns at once with its process id, for finish(): as the
+  // leader of a process group of its own, as a shell starts a job (signal -pid to reach
+  // the job, as Ctrl-C does), with the stop signals' default actions, whatever the test
+  // runner's are.
+  pid_t start(const std::string& args, const std::string& out_name = "stdout",
+              const std::string& err_name = "stderr") const {
+    const std::string script = "exec '" + std::string(PLUME_EXECUTABLE) + "' " + args + " >'" +
+                               (dir_ / out_name).string() + "' 2>'" + (dir_ / err_name).string() + "'";
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    sigset_t signals;
+    sigemptyset(&signals);
+    posix_spawnattr_setsigmask(&attributes, &signals);
+    for (const int signal : {SIGTERM, SIGINT, SIGHUP}) sigaddset(&signals, signal);
+    posix_spawnattr_setsigdefault(&attributes, &signals);
+    posix_spawnattr_setpgroup(&attributes, 0);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
+    const char* argv[] = {"/bin/sh", "-c", script.c_str(), nullptr};
+    pid_t pid = -1;
+    const int error = posix_spawn(&pid, "/bin/sh", nullptr, &attributes, const_cast<char**>(argv), environ);
+    posix_spawnattr_destroy(&attributes);
+    if (error != 0) ADD_FAILURE() << "cannot start plume: " << error;
+    return pid;
+  }
+
+  // Waits for a program start() began.
+  ProgramRun finish(pid_t pid, const std::string& out_name = "stdout", const std::string& err_name = "stderr") const {
+    int raw = 0;
+    while (waitpid(pid, &raw, 0) < 0) {
+      if (errno != EINTR) return {};
+    }
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(dir_ / out_name), read_file(dir_ / err_name)};
   }
 
   std::string work(const std::string& name) const { return (dir_ / "work" / name).string(); }
@@ -75,6 +129,15 @@ class PlumeProgram : public testing::Test {
   }
 
   fs::path dir_;
+
+ private:
+  std::string command(const std::string& args, const std::string& environment) const {
+    return environment + " '" + PLUME_EXECUTABLE + "' " + args + " >'" + (dir_ / "stdout").string() + "' 2>'" +
+           (dir_ / "stderr").string() + "'";
+  }
+  ProgramRun collect(int raw) const {
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(dir_ / "stdout"), read_file(dir_ / "stderr")};
+  }
 };
 
 }  // namespace plume::testing_support

@@ -1,10 +1,10 @@
 // End-to-end checks that an output folder that is missing or cannot be written is a clear
 // error naming the path, with exit status 1, before any work: each run below would take
 // hours if it started (a billion steps, 8192x8192 frames), so finishing at all shows the
-// refusal came first. Permissions mean nothing to root, so the read-only cases skip there.
+// refusal came first. Permissions mean nothing to root, so as root (in CI) the read-only
+// cases run the program as the unprivileged user nobody (plume_unprivileged()).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -36,13 +36,12 @@ class OutputFolders : public testing_support::PlumeProgram {
     fs::permissions(work("read-only"), fs::perms::owner_all, ignored);
     PlumeProgram::TearDown();
   }
-  static bool permissions_apply() { return geteuid() != 0; }
 };
 
 TEST_F(OutputFolders, SimulateDumpIntoAReadOnlyFolder) {
-  if (!permissions_apply()) GTEST_SKIP() << "root writes anywhere";
   const std::string target = read_only_folder() + "/state.csv";
-  const ProgramRun run = plume("simulate '" + scene_path("rain.json") + "' --steps 1000000000 --dump '" + target + "'");
+  const ProgramRun run =
+      plume_unprivileged("simulate '" + scene_path("rain.json") + "' --steps 1000000000 --dump '" + target + "'");
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.err, "plume: cannot write \"" + target + "\": Permission denied\n");
   EXPECT_EQ(run.out, "");
@@ -50,9 +49,8 @@ TEST_F(OutputFolders, SimulateDumpIntoAReadOnlyFolder) {
 }
 
 TEST_F(OutputFolders, RenderIntoAReadOnlyFolder) {
-  if (!permissions_apply()) GTEST_SKIP() << "root writes anywhere";
   const std::string folder = read_only_folder();
-  const ProgramRun run = plume("render --out '" + folder + "'" + kHours);
+  const ProgramRun run = plume_unprivileged("render --out '" + folder + "'" + kHours);
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.err, "plume: cannot write into folder \"" + folder + "\": Permission denied\n");
   EXPECT_EQ(run.out, "");
@@ -60,20 +58,19 @@ TEST_F(OutputFolders, RenderIntoAReadOnlyFolder) {
 }
 
 TEST_F(OutputFolders, RenderFramesFolderInsideAReadOnlyFolder) {
-  if (!permissions_apply()) GTEST_SKIP() << "root writes anywhere";
   const std::string folder = read_only_folder() + "/clip";
-  const ProgramRun run = plume("render --out '" + folder + "'" + kHours);
+  const ProgramRun run = plume_unprivileged("render --out '" + folder + "'" + kHours);
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.err, "plume: cannot create folder \"" + folder + "\": Permission denied\n");
   EXPECT_TRUE(fs::is_empty(work("read-only")));
 }
 
 TEST_F(OutputFolders, RenderVideoAndContactSheetIntoAReadOnlyFolder) {
-  if (!permissions_apply()) GTEST_SKIP() << "root writes anywhere";
   const std::string folder = read_only_folder();
   for (const std::string option : {"--video", "--contact-sheet"}) {
     const std::string target = folder + "/clip.out";
-    const ProgramRun run = plume("render --out '" + work("clip") + "' " + option + " '" + target + "'" + kHours);
+    const ProgramRun run =
+        plume_unprivileged("render --out '" + work("clip") + "' " + option + " '" + target + "'" + kHours);
     EXPECT_EQ(run.status, 1) << option;
     EXPECT_EQ(run.err, "plume: cannot write \"" + target + "\": Permission denied\n") << option;
     EXPECT_TRUE(fs::is_empty(folder)) << option;

@@ -46,5 +46,23 @@ TEST(PngFile, ReadingANonPngNamesTheFile) {
   fs::remove(path);
 }
 
+// /dev/full takes no byte: ENOSPC, as on a full disk. The reason is the OS's, not libpng's
+// "Write Error", whether the image fills stdio's buffer or only the final flush fails.
+TEST(PngFile, AWriteToAFullDiskNamesTheFileAndTheReason) {
+  for (const int side : {4, 256}) {
+    Image image(side, side);
+    for (std::size_t i = 0; i < image.rgb.size(); ++i) image.rgb[i] = static_cast<std::uint8_t>((i * 7919u) % 251u);
+    std::FILE* full = std::fopen("/dev/full", "wb");
+    ASSERT_NE(full, nullptr);
+    try {
+      write_png(full, image, "out/frame_0000.png");
+      ADD_FAILURE() << "expected RenderError for a " << side << "-pixel square";
+    } catch (const RenderError& e) {
+      EXPECT_EQ(std::string(e.what()), "cannot write PNG \"out/frame_0000.png\": No space left on device") << side;
+    }
+    std::fclose(full);
+  }
+}
+
 }  // namespace
 }  // namespace plume
