@@ -2,7 +2,7 @@
 
 #include <signal.h>
 
-#include <csignal>
+#include <atomic>
 #include <string>
 
 namespace plume::cli {
@@ -10,12 +10,15 @@ namespace {
 
 constexpr int kStopSignals[] = {SIGTERM, SIGINT, SIGHUP};
 
-// Written only by the handler; a lock-free atomic int is async-signal-safe, and the first
-// signal wins, so a second one while cleaning up does not change the status.
-volatile std::sig_atomic_t requested = 0;
+// Written only by the handler: a lock-free atomic is async-signal-safe (and race-free to
+// ThreadSanitizer). The first signal wins, so a second one while cleaning up does not
+// change the status.
+std::atomic<int> requested{0};
+static_assert(std::atomic<int>::is_always_lock_free);
 
 extern "C" void on_stop_signal(int signal) {
-  if (requested == 0) requested = signal;
+  int none = 0;
+  requested.compare_exchange_strong(none, signal);
 }
 
 std::string signal_name(int signal) {
