@@ -16,6 +16,7 @@
 #include <functional>
 #include <map>
 #include <random>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -99,6 +100,36 @@ class InterruptedRun : public testing_support::PlumeProgram {
   std::mt19937 random_{std::random_device{}()};
 };
 
+// A process's parent, process group and state, from /proc/<pid>/stat: "12 (comm) S 1 12 ...".
+struct ProcessStat {
+  pid_t parent = 0;
+  pid_t group = 0;
+  char state = 0;  // 0: no such process
+};
+
+ProcessStat process_stat(pid_t pid) {
+  const std::string stat = read_file("/proc/" + std::to_string(pid) + "/stat");
+  const std::size_t end_of_name = stat.rfind(')');
+  ProcessStat result;
+  if (end_of_name == std::string::npos) return result;
+  std::istringstream fields(stat.substr(end_of_name + 1));
+  fields >> result.state >> result.parent >> result.group;
+  return result;
+}
+
+// The processes whose parent is `parent`.
+std::vector<pid_t> children_of(pid_t parent) {
+  std::vector<pid_t> children;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator("/proc", error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const auto pid = static_cast<pid_t>(std::stol(name));
+    if (process_stat(pid).parent == parent) children.push_back(pid);
+  }
+  return children;
+}
+
 std::string stop_line(int signal) {
   const char* name = signal == SIGTERM ? "SIGTERM" : signal == SIGINT ? "SIGINT" : "SIGHUP";
   return std::string("plume: stopped by ") + name + "; outputs left as they were\n";
@@ -166,6 +197,25 @@ TEST_F(InterruptedRun, TheRunAfterAKilledRenderRemovesItsDebrisAndSucceeds) {
       << "the dead run's staging removed";
   EXPECT_EQ(names_in(""), (std::vector<std::string>{"clip", "clip.mp4", "sheet.png", "tiny.json"}))
       << "the dead run's temporaries removed";
+}
+
+// Ctrl-C reaches the job's process group: ffmpeg is outside it, so only plume hears it and
+// plume stops the encoder; and ffmpeg dies with plume, so a killed run leaves no encoder
+// that could write the video's file after the next run has cleared the debris.
+TEST_F(InterruptedRun, TheEncoderHasAProcessGroupOfItsOwnAndDiesWithThePlumeThatStartedIt) {
+  const pid_t pid = start(render_all("clip") + kEndless);
+  std::vector<pid_t> children;
+  ASSERT_TRUE(wait_until([&] { return !(children = children_of(pid)).empty(); }));
+  ASSERT_EQ(children.size(), 1u);
+  const pid_t encoder = children.front();
+  EXPECT_EQ(process_stat(pid).group, pid);
+  ASSERT_TRUE(wait_until([&] { return process_stat(encoder).group == encoder; })) << "a group of its own";
+  kill(pid, SIGKILL);
+  EXPECT_EQ(finish(pid).status, -1);
+  EXPECT_TRUE(wait_until([&] {
+    const char state = process_stat(encoder).state;
+    return state == 0 || state == 'Z';
+  })) << "the encoder outlived the plume that started it";
 }
 
 TEST_F(InterruptedRun, TheRunAfterAKilledSimulationRemovesItsDebrisAndSucceeds) {
