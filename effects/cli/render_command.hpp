@@ -12,7 +12,9 @@ namespace plume::cli {
 // (UsageError), as is a clip longer than kMaxRenderFrames; a missing ffmpeg is reported
 // (RenderError), and an output folder that cannot be written (OutputError). The frames, the
 // video and the contact sheet appear under their names only once the whole clip is done,
-// so a run that fails leaves none of them half-made. Throws SceneError for a bad scene.
+// so a run that fails leaves none of them half-made. Throws SceneError for a bad scene, and
+// StopRequested between frames once a stop signal came (stop_request.hpp); outputs another
+// run is writing are refused (OutputError), and debris of dead runs removed first.
 void render(const RenderOptions& options, std::FILE* out);
 
 }  // namespace plume::cli
