@@ -25,6 +25,7 @@ void RenderProgress::update(std::uint64_t done, double seconds) {
     std::fprintf(out_, "\r[%s] %llu/%llu frames  %.1f frames/s  %.0f s left ", bar,
                  static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_), rate, left);
     std::fflush(out_);
+    line_open_ = true;
     return;
   }
   // One line for every tenth passed: done * 10 >= tenth * total.
@@ -38,6 +39,13 @@ void RenderProgress::update(std::uint64_t done, double seconds) {
 
 void RenderProgress::finish() {
   if (terminal_) std::fputc('\n', out_);
+  line_open_ = false;
+}
+
+RenderProgress::~RenderProgress() {
+  if (!line_open_) return;
+  std::fputc('\n', out_);
+  std::fflush(out_);
 }
 
 }  // namespace plume::cli
