@@ -1,5 +1,13 @@
 target_sources(plume_engine PRIVATE
   butcher_tableau.cpp
+  colliders/collider.cpp
+  colliders/collider_contact.cpp
+  colliders/collider_grid.cpp
+  colliders/collider_set.cpp
+  colliders/height_field.cpp
+  colliders/solid_box.cpp
+  colliders/solid_capsule.cpp
+  colliders/solid_sphere.cpp
   particle_pool.cpp
   plane_collider.cpp
   pool_hash.cpp

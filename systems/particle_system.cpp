@@ -55,7 +55,9 @@ LifeColumns life_columns(ParticlePool& pool, std::size_t first, std::size_t coun
 // Working memory of one advance_range call, sized once and reused every step.
 struct ParticleSystem::Scratch {
   AlignedBuffer<float> mass, fx, fy, fz, normalised_age;
-  AlignedBuffer<float> start_x, start_y, start_z;  // positions before the step, for static friction
+  // The state before the step: positions for static friction, and with colliders the
+  // whole of it, for their step segments.
+  AlignedBuffer<float> start_x, start_y, start_z, start_vx, start_vy, start_vz;
   std::vector<AlignedBuffer<std::uint32_t>> contact;  // one column per plane
   SolverWorkspace<ColumnState<float>> workspace;
   StepTimings timings;  // this thread's share of the step's phases
@@ -65,7 +67,10 @@ struct ParticleSystem::Scratch {
   void reserve(std::size_t n, std::size_t planes) {
     if (mass.capacity() < n) {
       const std::size_t size = std::max(n, kChunk);
-      for (auto* buffer : {&mass, &fx, &fy, &fz, &normalised_age, &start_x, &start_y, &start_z}) buffer->reset(size);
+      for (auto* buffer : {&mass, &fx, &fy, &fz, &normalised_age, &start_x, &start_y, &start_z, &start_vx, &start_vy,
+                           &start_vz}) {
+        buffer->reset(size);
+      }
       contact.clear();
     }
     while (contact.size() < planes) contact.emplace_back(mass.capacity());
@@ -132,9 +137,11 @@ template <class Executor>
 void ParticleSystem::classify(const Run& run, Scratch& s) {
   const ParticleSpan& particles = run.particles;
   const std::size_t planes = model_.planes.size();
-  // Rough planes hold resting particles where the step began (static friction).
-  const bool hold = std::any_of(model_.planes.begin(), model_.planes.end(),
-                                [](const Plane& p) { return p.friction > 0.0f; });
+  // Rough planes hold resting particles where the step began (static friction); colliders
+  // test the segment from there.
+  const bool colliders = !model_.colliders.empty();
+  const bool hold = colliders || std::any_of(model_.planes.begin(), model_.planes.end(),
+                                             [](const Plane& p) { return p.friction > 0.0f; });
   Executor::blocks(particles.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) s.mass[i] = run.inverse_mass[i] > 0.0f ? 1.0f / run.inverse_mass[i] : 0.0f;
     for (std::size_t p = 0; p < planes; ++p) {
@@ -144,6 +151,11 @@ void ParticleSystem::classify(const Run& run, Scratch& s) {
       std::copy(particles.x + b, particles.x + e, s.start_x.data() + b);
       std::copy(particles.y + b, particles.y + e, s.start_y.data() + b);
       std::copy(particles.z + b, particles.z + e, s.start_z.data() + b);
+    }
+    if (colliders) {
+      std::copy(particles.vx + b, particles.vx + e, s.start_vx.data() + b);
+      std::copy(particles.vy + b, particles.vy + e, s.start_vy.data() + b);
+      std::copy(particles.vz + b, particles.vz + e, s.start_vz.data() + b);
     }
   });
 }
@@ -180,15 +192,21 @@ void ParticleSystem::integrate(Integrator method, double h, const Run& run, Scra
   if (seconds) *seconds -= s.timings.forces - forces_before;
 }
 
-// After the step: the lecture's post-step collision projection.
+// After the step: the lecture's post-step collision projection, planes then colliders.
 template <class Executor>
 void ParticleSystem::collide(const Run& run, Scratch& s) {
   const std::size_t planes = model_.planes.size();
-  if (planes == 0) return;
+  if (planes == 0 && model_.colliders.empty()) return;
+  const ParticleSpan start{run.particles.n, s.start_x.data(), s.start_y.data(), s.start_z.data(),
+                           s.start_vx.data(), s.start_vy.data(), s.start_vz.data()};
   Executor::blocks(run.particles.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
     for (std::size_t p = 0; p < planes; ++p) {
       plume::collide(model_.planes[p], s.contact[p].data() + b, run.particles.subspan(b, e - b),
                      StepStart{s.start_x.data() + b, s.start_y.data() + b, s.start_z.data() + b});
+    }
+    if (!model_.colliders.empty()) {
+      model_.colliders.collide(run.particles.subspan(b, e - b), start.subspan(b, e - b),
+                               pool_.marks() + run.begin + b);
     }
   });
 }
@@ -231,6 +249,7 @@ void ParticleSystem::compact() {
 
 void ParticleSystem::step(Integrator method, double h) {
   const std::size_t n = pool_.alive();
+  model_.colliders.advance(static_cast<float>(h));
   if (model_.springs.empty()) {
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     // One chunk per task: a chunk's whole step is tens of microseconds of work.
@@ -246,7 +265,8 @@ void ParticleSystem::step(Integrator method, double h) {
   } else {
     advance_range<ParallelExecutor>(method, h, 0, n, *pool_scratch_);
   }
-  if (pool_.has(Attribute::age)) timed(sink(timings_.compact), [&] { compact(); });
+  // Drains kill particles of pools that do not age, too.
+  if (pool_.has(Attribute::age) || model_.colliders.kills()) timed(sink(timings_.compact), [&] { compact(); });
   if (measuring_) {
     for (Scratch& scratch : chunk_scratch_->per_thread) {
       timings_ += scratch.timings;

@@ -2,7 +2,7 @@
 // ParticleSystem: a pool of particles, what acts on them, and their clock.
 //
 // step() advances every live particle by h with a chosen integrator and then projects them
-// out of the planes. Two paths, one solver code:
+// out of the planes and the colliders (which move first, core/colliders/collider_set.hpp). Two paths, one solver code:
 //   - Without springs every particle's motion is its own small ODE, so the pool is cut into
 //     fixed chunks of kChunk particles, one task's work, and each chunk is stepped a tile of
 //     256 particles at a time: the whole step runs on one tile in L1 (integrate, with all
@@ -63,6 +63,8 @@ class ParticleSystem {
   [[nodiscard]] ParticlePool& pool() noexcept { return pool_; }
   [[nodiscard]] const ParticlePool& pool() const noexcept { return pool_; }
   [[nodiscard]] const ParticleModel& model() const noexcept { return model_; }
+  // The colliders, for a host that moves them between steps.
+  [[nodiscard]] ColliderSet& colliders() noexcept { return model_.colliders; }
   [[nodiscard]] double time() const noexcept { return time_; }
 
   // Empties the pool and the death record and sets the clock to t, keeping every buffer:

@@ -7,6 +7,9 @@ plume_test_binary(plume_core_tests
   damped_spring_test.cpp
   spring_set_test.cpp
   plane_collider_test.cpp
+  colliders/collider_grid_test.cpp
+  colliders/collider_response_test.cpp
+  colliders/collider_shapes_test.cpp
   force_field_test.cpp
   random_test.cpp
   curl_noise_test.cpp

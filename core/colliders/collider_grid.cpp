@@ -1,0 +1,65 @@
+#include "core/colliders/collider_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace plume {
+namespace {
+
+// Enough cells that a thousand colliders each get their own, few enough that the offsets
+// stay a few hundred KiB.
+constexpr double kMostCells = 1 << 16;
+
+}  // namespace
+
+void ColliderGrid::build(std::span<const Aabb> bounds) {
+  bounds_.assign(bounds.begin(), bounds.end());
+  unbounded_.clear();
+  extents_.clear();
+  bool any = false;
+  for (std::size_t i = 0; i < bounds_.size(); ++i) {
+    if (bounds_[i].unbounded()) {
+      unbounded_.push_back(static_cast<std::uint32_t>(i));
+      continue;
+    }
+    domain_ = any ? domain_.merged(bounds_[i]) : bounds_[i];
+    any = true;
+    extents_.push_back((bounds_[i].hi - bounds_[i].lo).maxCoeff());
+  }
+  cell_start_.clear();
+  entries_.clear();
+  if (!any) return;
+
+  // Cell edge: the median collider's size, grown until the grid has at most kMostCells.
+  std::nth_element(extents_.begin(), extents_.begin() + static_cast<std::ptrdiff_t>(extents_.size() / 2), extents_.end());
+  const Vec3f span = domain_.hi - domain_.lo;
+  double edge = std::max<double>(extents_[extents_.size() / 2], span.maxCoeff() / 256.0);
+  if (!(edge > 0.0)) edge = 1.0;
+  const auto count = [&](int k) { return std::max(1, static_cast<int>(std::ceil(span[k] / edge))); };
+  while (static_cast<double>(count(0)) * count(1) * count(2) > kMostCells) edge *= 1.25;
+  for (int k = 0; k < 3; ++k) {
+    counts_[k] = count(k);
+    inverse_cell_[k] = static_cast<float>(1.0 / edge);
+  }
+
+  // Counting sort: colliders per cell, offsets, then each collider into its cells in order.
+  const std::size_t cells = static_cast<std::size_t>(counts_[0]) * counts_[1] * counts_[2];
+  cell_start_.assign(cells + 1, 0);
+  const auto for_each_cell = [&](const Aabb& box, auto&& fn) {
+    const Cell lo = cell_of(box.lo), hi = cell_of(box.hi);
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y)
+        for (int x = lo.x; x <= hi.x; ++x) fn(index({x, y, z}));
+  };
+  for (const Aabb& box : bounds_) {
+    if (!box.unbounded()) for_each_cell(box, [&](std::size_t c) { ++cell_start_[c + 1]; });
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  entries_.resize(cell_start_[cells]);
+  cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < bounds_.size(); ++i) {
+    if (!bounds_[i].unbounded()) for_each_cell(bounds_[i], [&](std::size_t c) { entries_[cursor_[c]++] = static_cast<std::uint32_t>(i); });
+  }
+}
+
+}  // namespace plume

@@ -1,0 +1,78 @@
+#pragma once
+// The broad phase: a uniform grid over the colliders' bounds, so that a particle tests only
+// the colliders whose bounds share a cell with its step's. Built by a counting sort (count
+// per cell, prefix sum, place in collider order), so each cell lists its colliders in index
+// order. Unbounded colliders (containers) are in no cell: every particle tests them.
+//
+// Cells are about the size of a typical (median) collider, so a small collider sits in a few
+// cells and a particle's step, short beside it, in one. Colliders and steps beyond the grid
+// fall into its border cells. A query that spans several cells meets a collider once: only
+// in the cell holding the low corner of the query's and the collider's overlap.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/colliders/aabb.hpp"
+
+namespace plume {
+
+class ColliderGrid {
+ public:
+  // Rebuilds over `bounds` (collider i's at i). Keeps its buffers: a rebuild over the same
+  // colliders allocates only where they came to fill more cells than ever before.
+  void build(std::span<const Aabb> bounds);
+
+  // Calls visit(i) for each collider i whose bounds overlap `query`, unbounded ones first.
+  template <class Visit>
+  void visit(const Aabb& query, Visit&& visit) const {
+    for (const std::uint32_t i : unbounded_) visit(i);
+    if (cell_start_.empty() || !query.overlaps(domain_)) return;
+    const Cell lo = cell_of(query.lo), hi = cell_of(query.hi);
+    const bool one_cell = lo.x == hi.x && lo.y == hi.y && lo.z == hi.z;
+    for (int z = lo.z; z <= hi.z; ++z) {
+      for (int y = lo.y; y <= hi.y; ++y) {
+        for (int x = lo.x; x <= hi.x; ++x) {
+          const std::size_t cell = index({x, y, z});
+          for (std::uint32_t k = cell_start_[cell]; k != cell_start_[cell + 1]; ++k) {
+            const std::uint32_t i = entries_[k];
+            if (!query.overlaps(bounds_[i])) continue;
+            if (!one_cell && index(cell_of(query.lo.cwiseMax(bounds_[i].lo))) != cell) continue;
+            visit(i);
+          }
+        }
+      }
+    }
+  }
+
+  [[nodiscard]] std::size_t cells() const noexcept { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
+
+ private:
+  struct Cell {
+    int x, y, z;
+  };
+  [[nodiscard]] Cell cell_of(const Vec3f& p) const noexcept {
+    const auto axis = [&](int k) {
+      const float u = (p[k] - domain_.lo[k]) * inverse_cell_[k];
+      return u <= 0.0f ? 0 : (u >= static_cast<float>(counts_[k] - 1) ? counts_[k] - 1 : static_cast<int>(u));
+    };
+    return {axis(0), axis(1), axis(2)};
+  }
+  [[nodiscard]] std::size_t index(const Cell& c) const noexcept {
+    return (static_cast<std::size_t>(c.z) * static_cast<std::size_t>(counts_[1]) + static_cast<std::size_t>(c.y)) *
+               static_cast<std::size_t>(counts_[0]) +
+           static_cast<std::size_t>(c.x);
+  }
+
+  Aabb domain_;
+  Vec3f inverse_cell_{1.0f, 1.0f, 1.0f};
+  int counts_[3] = {1, 1, 1};
+  std::vector<Aabb> bounds_;
+  std::vector<std::uint32_t> unbounded_;
+  std::vector<std::uint32_t> cell_start_;  // cells + 1 offsets into entries_
+  std::vector<std::uint32_t> entries_;
+  std::vector<float> extents_;          // build scratch: the colliders' sizes, for the median
+  std::vector<std::uint32_t> cursor_;   // build scratch: where each cell's next entry goes
+};
+
+}  // namespace plume

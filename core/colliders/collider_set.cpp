@@ -1,0 +1,89 @@
+#include "core/colliders/collider_set.hpp"
+
+#include <Eigen/Geometry>
+
+#include "core/colliders/collider_contact.hpp"
+
+namespace plume {
+namespace {
+
+// The turn w h over a step: about w's axis by |w| h.
+Eigen::Matrix3f turn_over(const Vec3f& angular_velocity, float h) {
+  const float angle = angular_velocity.norm() * h;
+  if (!(angle > 0.0f)) return Eigen::Matrix3f::Identity();
+  return Eigen::AngleAxisf(angle, angular_velocity.normalized()).toRotationMatrix();
+}
+
+}  // namespace
+
+ColliderSet::ColliderSet(std::vector<Collider> colliders) {
+  for (Collider& c : colliders) add(std::move(c));
+}
+
+void ColliderSet::add(Collider collider) {
+  kills_ = kills_ || collider.kill;
+  colliders_.push_back(std::move(collider));
+  displacement_.push_back(Vec3f::Zero());
+  placed_.push_back(Vec3f::Zero());
+  dirty_ = true;
+}
+
+void ColliderSet::place(std::size_t i, const Vec3f& to, const Eigen::Matrix3f& turn, const Vec3f& velocity) {
+  Collider& c = colliders_[i];
+  placed_[i] += to - centre(c.shape);
+  move_shape(c.shape, to, turn);
+  c.velocity = velocity;
+}
+
+void ColliderSet::advance(float h) {
+  bool moving = false;
+  for (std::size_t i = 0; i < colliders_.size(); ++i) {
+    Collider& c = colliders_[i];
+    const Vec3f step = c.velocity * h;
+    if (c.moves()) move_shape(c.shape, centre(c.shape) + step, turn_over(c.angular_velocity, h));
+    // A placement since the last step is part of this one's motion.
+    displacement_[i] = placed_[i] + step;
+    placed_[i] = Vec3f::Zero();
+    moving = moving || c.moves() || displacement_[i] != Vec3f::Zero();
+  }
+  // Swept bounds grow while a collider moves and shrink back once it has stopped.
+  if (moving || was_moving_ || dirty_) rebuild();
+  was_moving_ = moving;
+}
+
+void ColliderSet::rebuild() {
+  swept_.resize(colliders_.size());
+  for (std::size_t i = 0; i < colliders_.size(); ++i) {
+    const Aabb now = bounds(colliders_[i]);
+    const Aabb before{now.lo - displacement_[i], now.hi - displacement_[i]};
+    swept_[i] = now.unbounded() ? now : now.merged(before).grown(colliders_[i].epsilon);
+  }
+  grid_.build(swept_);
+  dirty_ = false;
+}
+
+std::size_t ColliderSet::collide(const ParticleSpan& now, const ParticleSpan& start, std::uint8_t* dying) const noexcept {
+  std::size_t contacts = 0;
+  for (std::size_t i = 0; i < now.n; ++i) {
+    const ParticleState began{{start.x[i], start.y[i], start.z[i]}, {start.vx[i], start.vy[i], start.vz[i]}};
+    ParticleState state{{now.x[i], now.y[i], now.z[i]}, {now.vx[i], now.vy[i], now.vz[i]}};
+    bool touched = false;
+    grid_.visit(Aabb::around(began.position, state.position), [&](std::uint32_t k) {
+      if (dying[i] != 0) return;
+      const ContactResult result = collide_particle(colliders_[k], displacement_[k], began, state);
+      if (result == ContactResult::killed) dying[i] = 1;
+      touched = touched || result != ContactResult::none;
+    });
+    if (!touched) continue;
+    ++contacts;
+    now.x[i] = state.position.x();
+    now.y[i] = state.position.y();
+    now.z[i] = state.position.z();
+    now.vx[i] = state.velocity.x();
+    now.vy[i] = state.velocity.y();
+    now.vz[i] = state.velocity.z();
+  }
+  return contacts;
+}
+
+}  // namespace plume

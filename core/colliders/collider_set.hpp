@@ -1,0 +1,58 @@
+#pragma once
+// The colliders a particle system collides with, their motion and their broad phase.
+//
+// Before each step advance(h) moves the kinematic colliders (x += v h, turned by w h about
+// their centres) and, if any moved, rebuilds the broad phase over their swept bounds (where
+// they were and where they are, grown by epsilon): a collider at rest costs nothing per step.
+// After the step collide() takes each particle's step segment through the grid to the
+// colliders near it, in a fixed order, and resolves each contact (collider_contact.hpp). Each
+// particle is its own: the result is the same for any split of the particles into runs.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/colliders/collider.hpp"
+#include "core/colliders/collider_grid.hpp"
+#include "core/particle_span.hpp"
+
+namespace plume {
+
+class ColliderSet {
+ public:
+  ColliderSet() = default;
+  explicit ColliderSet(std::vector<Collider> colliders);
+
+  [[nodiscard]] std::span<const Collider> colliders() const noexcept { return colliders_; }
+  [[nodiscard]] bool empty() const noexcept { return colliders_.empty(); }
+  [[nodiscard]] bool kills() const noexcept { return kills_; }
+  void add(Collider collider);
+
+  // Puts collider i's centre at `centre`, turns it by `turn` and gives it `velocity`, as a
+  // host that moves it with a game object does. The jump counts as the next step's motion.
+  void place(std::size_t i, const Vec3f& centre, const Eigen::Matrix3f& turn, const Vec3f& velocity);
+
+  // Moves the kinematic colliders through a step of h seconds, before the step.
+  void advance(float h);
+
+  // After the step: particles of `now` that began it at `start` (the same particles, same
+  // order). Marks killed particles in `dying` (one byte each). Returns the contacts.
+  std::size_t collide(const ParticleSpan& now, const ParticleSpan& start, std::uint8_t* dying) const noexcept;
+
+  // The broad phase's cell count, for the benchmarks' report.
+  [[nodiscard]] std::size_t grid_cells() const noexcept { return grid_.cells(); }
+
+ private:
+  void rebuild();
+
+  std::vector<Collider> colliders_;
+  std::vector<Vec3f> displacement_;  // each collider's motion over the current step
+  std::vector<Vec3f> placed_;        // jumps by place() since the last step
+  std::vector<Aabb> swept_;          // broad-phase bounds, rebuilt when something moves
+  ColliderGrid grid_;
+  bool kills_ = false;
+  bool dirty_ = true;        // the set changed: the grid needs a rebuild before the next collide
+  bool was_moving_ = false;  // something moved in the last step: its swept bounds must shrink
+};
+
+}  // namespace plume

@@ -1,0 +1,34 @@
+#pragma once
+// Terrain: heights on a regular grid over the rectangle [origin.x, origin.x + size_x] x
+// [origin.z, origin.z + size_z], y(x, z) = origin.y + height * g(x, z), where g in [0, 1] is
+// the grid's grey level interpolated bilinearly between samples. The solid is below it.
+//   distance: (y - y(x, z)) n_y, the height above the surface to first order along the
+//             normal n = (-dy/dx, 1, -dy/dz) / |.|, the gradient of the bilinear patch;
+//   entry: the segment is marched in steps no longer than a cell (a bilinear cell is a
+//          saddle, so that brackets any crossing of a cell the step passes over) and the
+//          first sign change is bisected.
+// Outside its rectangle a height field has no surface.
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "core/colliders/aabb.hpp"
+#include "core/colliders/surface_distance.hpp"
+
+namespace plume {
+
+struct HeightField {
+  Vec3f origin{0.0f, 0.0f, 0.0f};
+  float size_x = 1.0f, size_z = 1.0f;  // > 0
+  float height = 1.0f;                 // metres at grey 1
+  std::size_t columns = 2, rows = 2;   // samples along x and z, each >= 2
+  // rows x columns grey levels in [0, 1], row by row from origin.z; shared by the copies
+  // every effect's model makes.
+  std::shared_ptr<const std::vector<float>> grey;
+};
+
+[[nodiscard]] SurfaceDistance surface_distance(const HeightField& field, const Vec3f& p) noexcept;
+[[nodiscard]] float segment_entry(const HeightField& field, const Vec3f& p0, const Vec3f& s) noexcept;
+[[nodiscard]] Aabb bounds(const HeightField& field) noexcept;
+
+}  // namespace plume

@@ -1,0 +1,53 @@
+#include "core/colliders/collider_grid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "core/random.hpp"
+
+namespace plume {
+namespace {
+
+float uniform(std::uint64_t key, std::uint64_t n, float lo, float hi) {
+  return lo + (hi - lo) * static_cast<float>(random_bits(7, key, n) >> 40) / static_cast<float>(1 << 24);
+}
+
+Aabb random_box(std::uint64_t key, float reach, float size) {
+  const Vec3f lo(uniform(key, 0, -reach, reach), uniform(key, 1, -reach, reach), uniform(key, 2, -reach, reach));
+  return {lo, lo + Vec3f(uniform(key, 3, 0, size), uniform(key, 4, 0, size), uniform(key, 5, 0, size))};
+}
+
+TEST(ColliderGrid, VisitsExactlyTheOverlappingCollidersOnceEach) {
+  std::vector<Aabb> colliders;
+  for (std::uint64_t i = 0; i < 300; ++i) colliders.push_back(random_box(i, 50, i % 10 == 0 ? 30.0f : 2.0f));
+  colliders.push_back(Aabb::everywhere());
+  ColliderGrid grid;
+  grid.build(colliders);
+  EXPECT_GT(grid.cells(), 1u);
+  for (std::uint64_t q = 0; q < 500; ++q) {
+    // Short steps and long ones, some beyond the grid.
+    const Aabb query = random_box(1000 + q, 70, q % 3 == 0 ? 20.0f : 0.05f);
+    std::vector<std::uint32_t> visited, expected;
+    grid.visit(query, [&](std::uint32_t i) { visited.push_back(i); });
+    for (std::uint32_t i = 0; i < colliders.size(); ++i) {
+      if (colliders[i].overlaps(query)) expected.push_back(i);
+    }
+    std::sort(visited.begin(), visited.end());
+    EXPECT_EQ(visited, expected) << "query " << q;
+  }
+}
+
+TEST(ColliderGrid, AnEmptyGridVisitsOnlyTheUnbounded) {
+  ColliderGrid grid;
+  const std::vector<Aabb> containers{Aabb::everywhere()};
+  grid.build(containers);
+  std::vector<std::uint32_t> visited;
+  grid.visit({{0, 0, 0}, {1, 1, 1}}, [&](std::uint32_t i) { visited.push_back(i); });
+  EXPECT_EQ(visited, std::vector<std::uint32_t>{0});
+}
+
+}  // namespace
+}  // namespace plume

@@ -1,0 +1,90 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <memory>
+
+#include "core/colliders/collider.hpp"
+
+namespace plume {
+namespace {
+
+TEST(ColliderShapes, SphereDistanceAndEntryAreExact) {
+  const SolidSphere sphere{{1, 2, 3}, 2.0f};
+  const SurfaceDistance d = surface_distance(sphere, {1, 2, 8});
+  EXPECT_FLOAT_EQ(d.distance, 3.0f);
+  EXPECT_TRUE(d.normal.isApprox(Vec3f(0, 0, 1)));
+  // From 10 m above the top heading down 20 m: enters at y = 4, a fraction 6/20 in.
+  EXPECT_FLOAT_EQ(segment_entry(sphere, {1, 12, 3}, {0, -20, 0}), 0.4f);
+  // Passing beside it, and stopping short of it: no entry.
+  EXPECT_EQ(segment_entry(sphere, {4, 12, 3}, {0, -20, 0}), kNoHit);
+  EXPECT_EQ(segment_entry(sphere, {1, 12, 3}, {0, -5, 0}), kNoHit);
+}
+
+TEST(ColliderShapes, RotatedBoxDistanceNormalAndSlabEntry) {
+  SolidBox box;
+  box.centre = {0, 1, 0};
+  box.half_extents = {2, 0.5f, 1};
+  box.rotation = Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Vec3f::UnitZ()).toRotationMatrix();
+  // Turned a quarter about z, the box's long x axis stands along y: its top is y = 3.
+  const SurfaceDistance top = surface_distance(box, {0, 4, 0});
+  EXPECT_NEAR(top.distance, 1.0f, 1e-6);
+  EXPECT_NEAR(top.normal.y(), 1.0f, 1e-6);
+  // Inside, the nearest face wins: 0.1 m from the x = 0.5 side.
+  const SurfaceDistance in = surface_distance(box, {0.4f, 1, 0});
+  EXPECT_NEAR(in.distance, -0.1f, 1e-6);
+  EXPECT_NEAR(in.normal.x(), 1.0f, 1e-6);
+  // Beyond a corner the distance is to the corner.
+  EXPECT_NEAR(surface_distance(box, {3.5f, 1, 5}).distance, std::hypot(3.0f, 4.0f), 1e-5);
+  EXPECT_NEAR(segment_entry(box, {5, 1, 0}, {-10, 0, 0}), 0.45f, 1e-6);
+  EXPECT_EQ(segment_entry(box, {5, 1, 2}, {-10, 0, 0}), kNoHit);
+  const Aabb b = bounds(box);
+  EXPECT_NEAR(b.hi.y(), 3.0f, 1e-6);
+  EXPECT_NEAR(b.hi.x(), 0.5f, 1e-6);
+}
+
+TEST(ColliderShapes, CapsuleEntersThroughItsSideAndItsEnds) {
+  const SolidCapsule capsule{{0, 0, 0}, {0, 4, 0}, 1.0f};
+  EXPECT_FLOAT_EQ(surface_distance(capsule, {3, 2, 0}).distance, 2.0f);
+  EXPECT_FLOAT_EQ(surface_distance(capsule, {0, 7, 0}).distance, 2.0f);
+  // Side: from x = 5 towards the axis, entering at x = 1.
+  EXPECT_FLOAT_EQ(segment_entry(capsule, {5, 2, 0}, {-8, 0, 0}), 0.5f);
+  // Cap: straight down onto the top, entering at y = 5.
+  EXPECT_FLOAT_EQ(segment_entry(capsule, {0, 9, 0}, {0, -8, 0}), 0.5f);
+  // A slanted miss past the cap.
+  EXPECT_EQ(segment_entry(capsule, {2, 9, 0}, {0, -2, 0}), kNoHit);
+}
+
+TEST(ColliderShapes, HeightFieldIsBilinearWithItsGradientForTheNormal) {
+  // A ramp along x: grey 0 at x = 0 to 1 at x = 4, height 2: y = x / 2.
+  HeightField field;
+  field.size_x = 4;
+  field.size_z = 4;
+  field.height = 2;
+  field.columns = 3;
+  field.rows = 2;
+  field.grey = std::make_shared<const std::vector<float>>(std::vector<float>{0, 0.5f, 1, 0, 0.5f, 1});
+  const SurfaceDistance d = surface_distance(field, {3, 2.5f, 1});
+  const Vec3f n = Vec3f(-0.5f, 1, 0).normalized();
+  EXPECT_NEAR(d.distance, 1.0f * n.y(), 1e-6);
+  EXPECT_TRUE(d.normal.isApprox(n));
+  // Falling from y = 5 at x = 2 onto y = 1: a fraction 4/5 of a 5 m drop.
+  EXPECT_NEAR(segment_entry(field, {2, 5, 1}, {0, -5, 0}), 0.8f, 1e-5);
+  // Off the rectangle there is nothing to hit.
+  EXPECT_EQ(segment_entry(field, {5, 5, 1}, {0, -10, 0}), kNoHit);
+}
+
+TEST(ColliderShapes, AContainerSeesTheShapeFromInside) {
+  Collider c;
+  c.shape = SolidSphere{{0, 0, 0}, 1.0f};
+  c.inside = true;
+  EXPECT_FLOAT_EQ(surface_distance(c, {0, 0.25f, 0}).distance, 0.75f);
+  EXPECT_TRUE(surface_distance(c, {0, 0.25f, 0}).normal.isApprox(Vec3f(0, -1, 0)));
+  // Leaving through the wall at y = 1, a quarter of the way along a 4 m step from the centre.
+  EXPECT_NEAR(segment_entry(c, {0, 0, 0}, {0, 4, 0}), 0.25f, 1e-6);
+  EXPECT_EQ(segment_entry(c, {0, 0, 0}, {0, 0.5f, 0}), kNoHit);
+  EXPECT_TRUE(bounds(c).unbounded());
+}
+
+}  // namespace
+}  // namespace plume
