@@ -3,4 +3,5 @@ target_sources(plume_engine PRIVATE
   particle_pool.cpp
   plane_collider.cpp
   pool_hash.cpp
-  forces/spring_set.cpp)
+  forces/spring_set.cpp
+  neighbours/neighbour_grid.cpp)

@@ -1,0 +1,154 @@
+#pragma once
+// NeighbourGrid: every particle's neighbours within a radius r, found the same way at any
+// thread count.
+//
+// A uniform grid of cubic cells at least r wide covers the particles' bounding box, so the
+// neighbours of a particle lie in its own cell and the 26 around it. Cells are numbered
+// x-fastest (c = ix + nx (iy + ny iz)), which makes the three cells ix-1..ix+1 of one row a
+// single run of the sorted order: a particle's candidates are 9 runs, not 27 cells.
+//
+// build() is a counting sort of the particle indices by cell, in parallel phases:
+//   bounds    the live particles' box (min and max are exact, so any split gives the same box);
+//   cells     each particle's cell, clamped into the grid (a non-finite position lands in a
+//             border cell and, since every comparison with NaN fails, meets no neighbour);
+//   count     kSortBlocks fixed blocks of particles, each counting its cells into its own
+//             histogram: a fixed number of blocks, not one per thread, so nothing depends on
+//             how many threads run them;
+//   offsets   one prefix sum over (cell, block): block b's particles of cell c start where
+//             block b-1's end, so within a cell particles stay in index order;
+//   place     each block writes its particles' indices and positions to their slots.
+// Integers add exactly, so the sorted order is a pure function of the positions.
+//
+// The visit is a gather: each particle walks its 9 runs in a fixed order and accumulates into
+// its own outputs, so no two tasks write one place and every sum adds in one order. No
+// atomics, no scatter: bit-identical at 1, 2 or 7 threads.
+//
+// The grid has at most max(capacity, kMinCells) cells. When the box would need more cells of
+// width r (a stray particle far away), the cells are made wider: still correct, since a pair
+// within r is still in adjacent cells, only with more candidates to test. reserve() sizes
+// every buffer once; build() and the visits never allocate.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "core/aligned_buffer.hpp"
+#include "core/parallel.hpp"
+
+namespace plume {
+
+// Positions of n particles, column by column.
+struct PositionColumns {
+  std::size_t n = 0;
+  const float* x = nullptr;
+  const float* y = nullptr;
+  const float* z = nullptr;
+};
+
+class NeighbourGrid {
+ public:
+  // The count phase's fixed number of blocks: enough tasks for 8 threads, few enough that
+  // their histograms (kSortBlocks ints a cell) stay a small part of the grid's memory.
+  static constexpr std::size_t kSortBlocks = 8;
+  // Small pools still get a grid fine enough to separate their clusters.
+  static constexpr std::size_t kMinCells = 4096;
+  // A visit costs hundreds of nanoseconds a particle (tens of neighbours, ~200 candidates):
+  // 256 particles are tens of microseconds a task.
+  static constexpr std::size_t kVisitGrain = 256;
+
+  // Sizes the grid for up to `capacity` particles. Allocates; call it outside the step.
+  void reserve(std::size_t capacity);
+  [[nodiscard]] std::size_t capacity() const noexcept { return capacity_; }
+
+  // Sorts the particles [0, p.n) by cell for neighbours within `radius` (> 0). p.n must not
+  // exceed capacity(). Runs in the caller's task arena.
+  void build(const PositionColumns& p, float radius);
+
+  [[nodiscard]] std::size_t size() const noexcept { return n_; }
+  [[nodiscard]] float radius() const noexcept { return radius_; }
+  [[nodiscard]] float cell_width() const noexcept { return cell_; }
+  [[nodiscard]] std::size_t cell_count() const noexcept { return dims_[0] * dims_[1] * dims_[2]; }
+
+  // Calls fn(i, slot) once for every particle i, in parallel blocks of the sorted order
+  // (neighbouring particles together, for the cache); `slot` is what for_each_neighbour takes.
+  template <class Fn>
+  void for_each_particle(Fn&& fn) const {
+    parallel_blocks(n_, kVisitGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t s = b; s < e; ++s) fn(static_cast<std::size_t>(order_[s]), s);
+    });
+  }
+
+  // Calls visit(j, dx, dy, dz, r2) for every other particle j with r2 = |x_j - x_i|^2 < r^2,
+  // where (dx, dy, dz) = x_j - x_i and i is the particle at `slot`; always in the same order.
+  template <class Visit>
+  void for_each_neighbour(std::size_t slot, Visit&& visit) const {
+    const std::uint32_t c = slot_cell_[slot];
+    const std::size_t nx = dims_[0], ny = dims_[1];
+    visit_runs(sx_[slot], sy_[slot], sz_[slot], {c % nx, (c / nx) % ny, c / (nx * ny)}, slot, visit);
+  }
+
+  // The same for any point p, particles at p included: visit(j, dx, dy, dz, r2) with
+  // (dx, dy, dz) = x_j - p. A point outside the particles' box is clamped to its border
+  // cells, which still hold every particle within r of it (clamping never moves two cells
+  // further apart).
+  template <class Visit>
+  void for_each_near(float px, float py, float pz, Visit&& visit) const {
+    visit_runs(px, py, pz, {axis_cell(px, 0), axis_cell(py, 1), axis_cell(pz, 2)}, n_, visit);
+  }
+
+ private:
+  // The cell of coordinate v along axis a: floor((v - origin) / w), clamped into the grid;
+  // NaN fails the comparison and lands in cell 0.
+  [[nodiscard]] std::size_t axis_cell(float v, std::size_t a) const noexcept {
+    const float c = std::floor((v - origin_[a]) * inv_cell_);
+    const float top = static_cast<float>(dims_[a] - 1);
+    return c >= 0.0f ? static_cast<std::size_t>(c < top ? c : top) : 0;
+  }
+
+  // The 9 runs of cells around `cell` (3 x 3 rows of 3), in z, y, x order, skipping `skip`.
+  template <class Visit>
+  void visit_runs(float xi, float yi, float zi, std::array<std::size_t, 3> cell, std::size_t skip,
+                  Visit& visit) const {
+    const float r2_max = radius_ * radius_;
+    const std::size_t nx = dims_[0], ny = dims_[1], nz = dims_[2];
+    const auto [ix, iy, iz] = cell;
+    const std::size_t x0 = ix > 0 ? ix - 1 : 0, x1 = ix + 1 < nx ? ix + 1 : ix;
+    for (std::size_t z = iz > 0 ? iz - 1 : 0; z <= iz + 1 && z < nz; ++z) {
+      for (std::size_t y = iy > 0 ? iy - 1 : 0; y <= iy + 1 && y < ny; ++y) {
+        const std::size_t row = nx * (y + ny * z);
+        const std::uint32_t end = cell_start_[row + x1 + 1];
+        for (std::uint32_t t = cell_start_[row + x0]; t < end; ++t) {
+          const float dx = sx_[t] - xi, dy = sy_[t] - yi, dz = sz_[t] - zi;
+          const float r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 < r2_max && t != skip) visit(static_cast<std::size_t>(order_[t]), dx, dy, dz, r2);
+        }
+      }
+    }
+  }
+
+  void find_bounds(const PositionColumns& p);
+  void find_cells(const PositionColumns& p);
+  void count_cells();
+  void prefix_offsets();
+  void place(const PositionColumns& p);
+  [[nodiscard]] std::size_t block_begin(std::size_t b) const noexcept { return n_ * b / kSortBlocks; }
+
+  std::size_t capacity_ = 0;
+  std::size_t max_cells_ = 0;
+  std::size_t n_ = 0;
+  float radius_ = 0.0f;
+  float cell_ = 0.0f;
+  float inv_cell_ = 0.0f;
+  std::array<float, 3> origin_{};
+  std::array<std::size_t, 3> dims_{1, 1, 1};
+  AlignedBuffer<std::uint32_t> cell_of_;      // by particle index
+  AlignedBuffer<std::uint32_t> histogram_;    // kSortBlocks x cells, then each block's next slot
+  AlignedBuffer<std::uint32_t> cell_start_;   // cells + 1: where each cell's run begins
+  AlignedBuffer<std::uint32_t> order_;        // by slot: the particle index
+  AlignedBuffer<std::uint32_t> slot_cell_;    // by slot: the cell
+  AlignedBuffer<float> sx_, sy_, sz_;         // by slot: the position, for a contiguous scan
+  AlignedBuffer<std::uint64_t> range_total_;  // the offsets phase's per-range sums
+  std::array<std::array<float, 6>, kSortBlocks> block_bounds_{};
+};
+
+}  // namespace plume
