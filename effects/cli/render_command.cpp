@@ -24,6 +24,7 @@
 #include "effects/cli/staging_folder.hpp"
 #include "effects/cli/usage_error.hpp"
 #include "effects/render/contact_sheet.hpp"
+#include "effects/render/frame_pipeline.hpp"
 #include "effects/render/png_file.hpp"
 #include "effects/render/render_scene.hpp"
 #include "effects/render/renderer.hpp"
@@ -94,10 +95,15 @@ void prepare_folder(const fs::path& folder) {
   if (error) throw OutputError("cannot create folder \"" + folder.string() + "\": " + error.message());
 }
 
+// Frames a render holds at once for their PNG writes: two per writing thread keep every
+// thread busy while the next frame is drawn, at 2.8 MB a 1280x720 frame.
+constexpr std::size_t kFramesInFlightPerThread = 2;
+
 struct Totals {
   double simulate = 0.0;
   double draw = 0.0;
-  double write = 0.0;
+  double write = 0.0;  // on the drawing thread: video, contact sheet, handing the frame on
+  double png = 0.0;    // compressing and writing PNGs, on the pipeline's threads
   std::size_t peak_particles = 0;
   std::size_t last_particles = 0;
 };
@@ -111,8 +117,10 @@ void print_summary(std::FILE* out, const RenderOptions& options, const FrameName
                static_cast<double>(frames) / fps);
   std::fprintf(out, "particles  %zu in the last frame, %zu at most\n", totals.last_particles, totals.peak_particles);
   std::fprintf(out, "simulate   %.2f ms per frame\n", per_frame(totals.simulate));
-  std::fprintf(out, "render     %.2f ms per frame (draw and read back %.2f, write %.2f)\n",
+  std::fprintf(out, "render     %.2f ms per frame (draw and read back %.2f, video and hand-off %.2f)\n",
                per_frame(totals.draw + totals.write), per_frame(totals.draw), per_frame(totals.write));
+  std::fprintf(out, "png        %.2f ms per frame, compressed and written beside the drawing\n",
+               per_frame(totals.png));
   std::fprintf(out, "wall       %.2f s on %d threads\n", wall, threads);
   std::fprintf(out, "output     %s", names(0).string().c_str());
   if (frames > 1) std::fprintf(out, " ... %s", names(frames - 1).string().c_str());
@@ -162,6 +170,10 @@ void render(const RenderOptions& options, std::FILE* out) {
   const auto steps_per_frame = static_cast<int>(std::min(1e6, std::ceil(frame_dt / scene.dt()))) + 1;
   World world(std::move(scene), {.threads = threads, .max_steps_per_advance = steps_per_frame});
 
+  // Declared after the staging folder, so its jobs end before the folder is cleaned up.
+  const int pipeline_threads = threads == 0 ? tbb::info::default_concurrency() : threads;
+  FramePipeline pipeline(threads, kFramesInFlightPerThread * static_cast<std::size_t>(pipeline_threads));
+
   RenderProgress progress(out, frames, isatty(fileno(out)) != 0);
   Totals totals;
   const auto start = Clock::now();
@@ -180,15 +192,18 @@ void render(const RenderOptions& options, std::FILE* out) {
     totals.draw += seconds_since(t);
 
     t = Clock::now();
-    const fs::path staged = staging.staged(names.file_name(i));
-    AtomicOutputFile frame_file(staged);
-    write_png(frame_file.stream(), *image, staged);
-    frame_file.commit();
     if (video) video->write(*image);
     if (sheet) sheet->add(i, *image);
+    pipeline.submit(*image, [staged = staging.staged(names.file_name(i))](const Image& frame) {
+      AtomicOutputFile frame_file(staged);
+      write_png(frame_file.stream(), frame, staged);
+      frame_file.commit();
+    });
     totals.write += seconds_since(t);
     progress.update(i + 1, seconds_since(start));
   }
+  pipeline.finish();
+  totals.png = pipeline.job_seconds();
   progress.finish();
 
   if (video) video->finish();

@@ -5,6 +5,7 @@ add_library(plume_render STATIC
   clip_renderer.cpp
   contact_sheet.cpp
   depth_sort.cpp
+  frame_pipeline.cpp
   gl_context.cpp
   gl_program.cpp
   png_file.cpp

@@ -51,6 +51,7 @@ plume_test_binary(plume_effects_tests
   render/clip_renderer_test.cpp
   render/contact_sheet_test.cpp
   render/depth_sort_test.cpp
+  render/frame_pipeline_test.cpp
   render/png_file_test.cpp
   render/renderer_test.cpp)
 target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals Plume::render)

@@ -81,10 +81,16 @@ TEST_F(RenderCli, OffATerminalProgressIsAPlainLineAtEveryTenth) {
 }
 
 TEST_F(RenderCli, TheSameSceneAndSeedGiveTheSameFramesAtAnyThreadCount) {
-  ASSERT_EQ(plume("render " + tiny() + " --out " + out("a") + " --size 64x36 --frames 6 --threads 1").status, 0);
-  ASSERT_EQ(plume("render " + tiny() + " --out " + out("b") + " --size 64x36 --frames 6 --threads 2").status, 0);
+  const std::string clip = " --size 64x36 --frames 6 --contact-sheet ";
+  ASSERT_EQ(plume("render " + tiny() + " --out " + out("a") + clip + out("a.png") + " --threads 1").status, 0);
+  ASSERT_EQ(plume("render " + tiny() + " --out " + out("b") + clip + out("b.png") + " --threads 2").status, 0);
   ASSERT_EQ(plume("render " + tiny() + " --out " + out("c") + " --size 64x36 --frames 6 --seed 99").status, 0);
-  EXPECT_EQ(read_file(work("a/frame_0005.png")), read_file(work("b/frame_0005.png")));
+  // Every frame, written by the frame pipeline's threads, and the contact sheet, fed in order.
+  for (const std::string& frame : files_in("a")) {
+    EXPECT_EQ(read_file(work("a/" + frame)), read_file(work("b/" + frame))) << frame;
+  }
+  EXPECT_EQ(files_in("a"), files_in("b"));
+  EXPECT_EQ(read_file(work("a.png")), read_file(work("b.png")));
   EXPECT_NE(read_file(work("a/frame_0005.png")), read_file(work("c/frame_0005.png")));
 }
 
