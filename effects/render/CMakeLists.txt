@@ -11,6 +11,7 @@ add_library(plume_render STATIC
   png_file.cpp
   program_on_path.cpp
   renderer.cpp
+  spring_surface.cpp
   video_encoder.cpp
   view_transform.cpp)
 add_library(Plume::render ALIAS plume_render)

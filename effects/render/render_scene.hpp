@@ -1,8 +1,8 @@
 #pragma once
 // What one frame draws, as the public read-only views: the camera, every layer of live
-// particles with its blend mode and its springs (drawn as lines between their particles, so
-// a cloth or a jello reads as a surface or a body and not a cloud of points), and the planes
-// to draw faintly as ground.
+// particles with its blend mode and its springs (a cloth or a jello is drawn as the lit
+// surface its springs close, so it reads as a sheet or a body, not a cloud of points), and
+// the planes to draw faintly as ground.
 #include <span>
 
 #include <plume/camera.hpp>

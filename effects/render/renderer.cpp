@@ -13,6 +13,7 @@
 #include "core/plane_collider.hpp"
 #include "effects/render/depth_sort.hpp"
 #include "effects/render/shaders.hpp"
+#include "effects/render/spring_surface.hpp"
 #include "effects/render/view_transform.hpp"
 #include "effects/scene/float3_conversion.hpp"
 
@@ -105,6 +106,7 @@ Renderer::Renderer(int width, int height, RenderStyle style)
       sprites_("sprite", with_attributes(shaders::kSpriteVertexBody), shaders::kSpriteFragment),
       lines_("spring", with_attributes(shaders::kLineVertexBody), shaders::kLineFragment),
       ground_("ground", shaders::kGroundVertex, shaders::kGroundFragment),
+      surfaces_("surface", with_attributes(shaders::kSurfaceVertexBody), shaders::kSurfaceFragment),
       image_(width, height) {
   GLfloat range[2] = {1.0f, 1.0f};
   glGetFloatv(GL_POINT_SIZE_RANGE, range);
@@ -157,8 +159,10 @@ Renderer::~Renderer() {
 
 const Image& Renderer::render(const RenderScene& scene) {
   const ViewTransform view = view_transform(scene.camera, width(), height());
-  sort_alpha(scene, view);
-  upload(scene);
+  find_surfaces(scene);
+  const RenderScene sprites{scene.camera, sprite_layers_, scene.grounds};
+  sort_alpha(sprites, view);
+  upload(sprites);
 
   glClearColor(style_.background[0], style_.background[1], style_.background[2], 1.0f);
   glDepthMask(GL_TRUE);
@@ -167,10 +171,35 @@ const Image& Renderer::render(const RenderScene& scene) {
   // fragment, and sprites alone never hide one another.
   glEnable(GL_DEPTH_TEST);
   draw_grounds(scene, view);
-  const bool depth_written = draw_springs(scene, view) || !scene.grounds.empty();
+  const bool surfaces_drawn = draw_surfaces(scene, view);
+  const bool depth_written = draw_springs(scene, view) || surfaces_drawn || !scene.grounds.empty();
   draw_sprites(view, depth_written);
   read_back();
   return image_;
+}
+
+void Renderer::find_surfaces(const RenderScene& scene) {
+  layer_surfaces_.assign(scene.layers.size(), nullptr);
+  sprite_layers_.clear();
+  for (std::size_t l = 0; l < scene.layers.size(); ++l) {
+    const ParticleView& layer = scene.layers[l];
+    if (!layer.springs.empty()) {
+      const auto same = [&](const Surface& s) {
+        return s.springs == layer.springs.data() && s.spring_ends == layer.springs.size() && s.particles == layer.count;
+      };
+      auto found = std::find_if(surfaces_found_.begin(), surfaces_found_.end(), same);
+      if (found == surfaces_found_.end()) {
+        surfaces_found_.push_back({layer.springs.data(), layer.springs.size(), layer.count,
+                                   surface_triangles(layer.springs, layer.x, layer.y, layer.z)});
+        found = surfaces_found_.end() - 1;
+      }
+      if (!found->triangles.empty()) {
+        layer_surfaces_[l] = &*found;
+        continue;
+      }
+    }
+    sprite_layers_.push_back(layer);
+  }
 }
 
 void Renderer::sort_alpha(const RenderScene& scene, const ViewTransform& view) {
@@ -285,9 +314,43 @@ void Renderer::draw_grounds(const RenderScene& scene, const ViewTransform& view)
   }
 }
 
+bool Renderer::draw_surfaces(const RenderScene& scene, const ViewTransform& view) {
+  // Three corners a triangle, laid out as spring ends: position and colour.
+  line_data_.clear();
+  for (std::size_t l = 0; l < scene.layers.size(); ++l) {
+    if (layer_surfaces_[l] == nullptr) continue;
+    const std::array<const float*, kAttributes> columns = columns_of(scene.layers[l]);
+    for (const std::uint32_t corner : layer_surfaces_[l]->triangles) {
+      for (std::size_t c = 0; c < kLineFloats; ++c) {
+        line_data_.push_back(columns[c] != nullptr ? columns[c][corner] : default_value(style_, c));
+      }
+    }
+  }
+  if (line_data_.empty()) return false;
+  const Vec3f light = Vec3f(style_.light_direction[0], style_.light_direction[1], style_.light_direction[2]).normalized();
+  surfaces_.use();
+  set_view(surfaces_, view);
+  glUniform3f(surfaces_.uniform("eye"), view.eye.x(), view.eye.y(), view.eye.z());
+  glUniform3f(surfaces_.uniform("light_direction"), light.x(), light.y(), light.z());
+  glUniform1f(surfaces_.uniform("ambient"), style_.ambient);
+  glUniform1f(surfaces_.uniform("translucency"), style_.translucency);
+  glUniform1f(surfaces_.uniform("specular"), style_.specular);
+  glBindVertexArray(line_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, line_vertices_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(line_data_.size() * sizeof(float)), line_data_.data(),
+               GL_STREAM_DRAW);
+  glBlendFunc(GL_ONE, GL_ZERO);
+  glDepthMask(GL_TRUE);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(line_data_.size() / kLineFloats));
+  return true;
+}
+
 bool Renderer::draw_springs(const RenderScene& scene, const ViewTransform& view) {
   line_data_.clear();
-  for (const ParticleView& layer : scene.layers) {
+  for (std::size_t l = 0; l < scene.layers.size(); ++l) {
+    // A surface stands for its springs unless they are asked for as well.
+    if (layer_surfaces_[l] != nullptr && !style_.spring_lines) continue;
+    const ParticleView& layer = scene.layers[l];
     const std::size_t n = layer.count;
     const std::array<const float*, kAttributes> columns = columns_of(layer);
     for (std::size_t k = 0; k + 1 < layer.springs.size(); k += 2) {

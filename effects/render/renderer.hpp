@@ -1,8 +1,9 @@
 #pragma once
 // The off-screen particle renderer: point sprites on an OSMesa core-profile context.
 //
-// A frame: clear to the background; draw the ground planes faintly, with depth; draw every
-// spring as a line, with depth; draw the alpha-blended sprites of every alpha layer together,
+// A frame: clear to the background; draw the ground planes faintly, with depth; draw each
+// spring mesh's surface as lit, opaque triangles (spring_surface.hpp), with depth, and the
+// springs as lines where asked for or where they close no triangle; draw the alpha-blended sprites of every alpha layer together,
 // sorted back to front (premultiplied: ONE, ONE_MINUS_SRC_ALPHA); then the additive sprites
 // (ONE, ONE), whose order does not matter. Sprites test depth but do not write it, so the
 // ground and cloth hide what is behind them while sprites never hide one another.
@@ -35,6 +36,13 @@ struct RenderStyle {
   std::array<float, 4> default_colour{0.75f, 0.85f, 1.0f, 1.0f};
   float default_size = 0.08f;  // metres
   float min_pixels = 1.5f;     // the smallest sprite drawn, in pixels
+  // The light on spring meshes: its direction (towards the light, normalised when drawn),
+  // the share of light everywhere, the share let through a thin surface, the highlight.
+  std::array<float, 3> light_direction{-0.35f, 0.8f, 0.5f};
+  float ambient = 0.22f;
+  float translucency = 0.35f;
+  float specular = 0.25f;
+  bool spring_lines = false;  // springs as lines over the surfaces too
 };
 
 class Renderer {
@@ -57,7 +65,9 @@ class Renderer {
 
   void sort_alpha(const RenderScene& scene, const ViewTransform& view);
   void upload(const RenderScene& scene);
+  void find_surfaces(const RenderScene& scene);
   void draw_grounds(const RenderScene& scene, const ViewTransform& view);
+  bool draw_surfaces(const RenderScene& scene, const ViewTransform& view);
   bool draw_springs(const RenderScene& scene, const ViewTransform& view);
   void draw_sprites(const ViewTransform& view, bool depth_written);
   void read_back();
@@ -67,6 +77,7 @@ class Renderer {
   GlProgram sprites_;
   GlProgram lines_;
   GlProgram ground_;
+  GlProgram surfaces_;
   float max_point_pixels_ = 1.0f;
   unsigned particle_vao_ = 0;
   std::array<unsigned, kAttributes> columns_{};
@@ -83,6 +94,17 @@ class Renderer {
   std::array<std::vector<float>, kAttributes> staging_;  // alpha sprites, sorted
   std::vector<float> line_data_;  // two vertices a spring: x, y, z, r, g, b, a
   std::vector<Source> sources_;   // the alpha layers the sorted sprites are gathered from
+  // A spring mesh's triangles, found once from its springs (which never change) and its
+  // particles where it was first drawn.
+  struct Surface {
+    const std::uint32_t* springs;
+    std::size_t spring_ends;
+    std::size_t particles;
+    std::vector<std::uint32_t> triangles;
+  };
+  std::vector<Surface> surfaces_found_;
+  std::vector<const Surface*> layer_surfaces_;  // this frame, per layer: null if drawn as sprites
+  std::vector<ParticleView> sprite_layers_;     // this frame's layers without a surface
   Image image_;
 };
 

@@ -78,6 +78,43 @@ out vec4 colour;
 void main() { colour = light; }
 )";
 
+// A spring mesh's surface, lit by one directional light. The normal is the triangle's own,
+// from the screen-space derivatives of the world position, so it follows the mesh every
+// frame with nothing to upload; it is turned to face the eye, so both sides of a cloth
+// shade alike. Diffuse is Lambert's cos(angle to the light) on the lit side, plus a
+// fraction `translucency` of it on the side away from the light (thin cloth lets light
+// through); a soft Blinn-Phong highlight, exponent 24, sits on the lit side only.
+inline constexpr std::string_view kSurfaceVertexBody = R"(
+out vec3 world;
+out vec3 tint;
+void main() {
+  world = vec3(px, py, pz);
+  gl_Position = view_projection * vec4(world, 1.0);
+  tint = vec3(red, green, blue);
+}
+)";
+
+inline constexpr std::string_view kSurfaceFragment = R"(#version 330 core
+in vec3 world;
+in vec3 tint;
+uniform vec3 eye;
+uniform vec3 light_direction;
+uniform float ambient;
+uniform float translucency;
+uniform float specular;
+out vec4 colour;
+void main() {
+  vec3 n = normalize(cross(dFdx(world), dFdy(world)));
+  vec3 v = normalize(eye - world);
+  if (dot(n, v) < 0.0) n = -n;
+  float facing = dot(n, light_direction);
+  float diffuse = max(facing, 0.0) + translucency * max(-facing, 0.0);
+  vec3 h = normalize(light_direction + v);
+  float highlight = facing > 0.0 ? specular * pow(max(dot(n, h), 0.0), 24.0) : 0.0;
+  colour = vec4(tint * (ambient + (1.0 - ambient) * diffuse) + vec3(highlight), 1.0);
+}
+)";
+
 // A ground plane: a faint sheet with a one-metre grid, fading out towards the edge of its
 // patch. Grid lines thinner than a pixel fade away rather than alias into moire.
 inline constexpr std::string_view kGroundVertex = R"(#version 330 core

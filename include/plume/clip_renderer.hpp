@@ -1,7 +1,7 @@
 #pragma once
 // Frames of a World, off-screen: its particles drawn as point sprites by OpenGL on OSMesa (no
-// display or GPU needed), its planes as ground and its spring meshes as lines, read back as
-// 8-bit RGB and written as PNG files. Link Plume::render: find_package(Plume COMPONENTS render).
+// display or GPU needed), its planes as ground and its spring meshes as lit surfaces, read
+// back as 8-bit RGB and written as PNG files. Link Plume::render: find_package(Plume COMPONENTS render).
 //
 //   plume::ClipRenderer renderer(1280, 720);
 //   for (int frame = 0; frame < 360; ++frame) {
