@@ -5,11 +5,13 @@ add_library(plume_render STATIC
   clip_renderer.cpp
   contact_sheet.cpp
   depth_sort.cpp
+  frame_pipeline.cpp
   gl_context.cpp
   gl_program.cpp
   png_file.cpp
   program_on_path.cpp
   renderer.cpp
+  spring_surface.cpp
   video_encoder.cpp
   view_transform.cpp)
 add_library(Plume::render ALIAS plume_render)
