@@ -49,6 +49,7 @@ void w4(benchmark::State& state, Integrator method) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(pool.alive()));
   state.counters["restarts"] = static_cast<double>(restarts);
   state.counters["stable"] = state_is_finite(pool) && max_spring_stretch(cloth) < 1.5 ? 1 : 0;
+  state.counters["max_stretch"] = max_spring_stretch(cloth);
   if (method == Integrator::implicit_euler) state.counters["cg_iterations"] = cloth.last_solver_iterations();
 }
 

@@ -1,6 +1,8 @@
 target_sources(plume_engine PRIVATE
   attributes_over_life.cpp
+  aggregation_multigrid.cpp
   block_conjugate_gradient.cpp
+  block_sparse_matrix.cpp
   cloth.cpp
   jello.cpp
   mechanical_energy.cpp

@@ -44,76 +44,63 @@ BlockConjugateGradient::Sums BlockConjugateGradient::reduce(Eigen::Index n, Fn&&
   return total;
 }
 
-BlockConjugateGradient::Result BlockConjugateGradient::solve(const Matrix& a,
-                                                             const std::vector<Eigen::Matrix3d>& block_inverse,
+BlockConjugateGradient::Result BlockConjugateGradient::solve(const BlockSparseMatrix& a, BlockPreconditioner& m,
                                                              const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                                              double tolerance, int max_iterations) {
   const Eigen::Index n = b.size();
   if (r_.size() != n) reserve(n);
-  const double* values = a.valuePtr();
-  const auto* columns = a.innerIndexPtr();
-  const auto* outer = a.outerIndexPtr();
-  const auto row_times = [&](Eigen::Index row, const Eigen::VectorXd& v) {
-    double sum = 0.0;
-    for (auto k = outer[row]; k < outer[row + 1]; ++k) sum += values[k] * v[columns[k]];
-    return sum;
+  const auto dot = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+    return reduce(n, [&](Eigen::Index begin, Eigen::Index end) {
+             return Sums{u.segment(begin, end - begin).dot(v.segment(begin, end - begin)), 0.0};
+           }).first;
   };
-  // x += scale p and r -= scale q (or r = b - q when starting), then z = P r; returns r.r
-  // and r.z.
-  const auto update_residual = [&](double scale, bool start) {
-    return reduce(n, [&, scale, start](Eigen::Index begin, Eigen::Index end) {
-      Sums s;
-      for (Eigen::Index row = begin; row < end; row += 3) {
-        if (start) {
-          r_.segment<3>(row) = b.segment<3>(row) - q_.segment<3>(row);
-        } else {
-          x.segment<3>(row) += scale * p_.segment<3>(row);
-          r_.segment<3>(row) -= scale * q_.segment<3>(row);
-        }
-        z_.segment<3>(row) = block_inverse[static_cast<std::size_t>(row / 3)] * r_.segment<3>(row);
-        s.first += r_.segment<3>(row).squaredNorm();
-        s.second += r_.segment<3>(row).dot(z_.segment<3>(row));
-      }
-      return s;
-    });
+  // Rows [begin, end) of q = A v, in whole blocks (kDotBlock is a multiple of 3).
+  const auto product = [&](Eigen::Index begin, Eigen::Index end, const Eigen::VectorXd& v) {
+    for (Eigen::Index row = begin; row < end; row += 3) {
+      q_.segment<3>(row) = a.row_times(static_cast<std::size_t>(row / 3), v.data());
+    }
   };
 
-  const double b_norm = std::sqrt(reduce(n, [&](Eigen::Index begin, Eigen::Index end) {
-                                    return Sums{b.segment(begin, end - begin).squaredNorm(), 0.0};
-                                  }).first);
+  const double b_norm = std::sqrt(dot(b, b));
   if (b_norm == 0.0) {
     x.setZero();
     return {0, 0.0};
   }
-  // q = A x for the starting residual.
-  parallel_blocks(static_cast<std::size_t>(n), kRowGrain, [&](std::size_t begin, std::size_t end) {
-    for (auto row = static_cast<Eigen::Index>(begin); row < static_cast<Eigen::Index>(end); ++row) {
-      q_[row] = row_times(row, x);
-    }
-  });
-  Sums s = update_residual(0.0, true);
+  double rr = reduce(n, [&](Eigen::Index begin, Eigen::Index end) {
+                product(begin, end, x);
+                const auto i = begin, k = end - begin;
+                r_.segment(i, k) = b.segment(i, k) - q_.segment(i, k);
+                return Sums{r_.segment(i, k).squaredNorm(), 0.0};
+              }).first;
+  m.apply(r_.data(), z_.data());
+  double rz = dot(r_, z_);
   p_ = z_;
   const double threshold = tolerance * b_norm;
   int iteration = 0;
-  while (iteration < max_iterations && std::sqrt(s.first) > threshold) {
+  while (iteration < max_iterations && std::sqrt(rr) > threshold) {
     const double pq = reduce(n, [&](Eigen::Index begin, Eigen::Index end) {
-                        Sums t;
-                        for (Eigen::Index row = begin; row < end; ++row) {
-                          q_[row] = row_times(row, p_);
-                          t.first += p_[row] * q_[row];
-                        }
-                        return t;
+                        product(begin, end, p_);
+                        return Sums{p_.segment(begin, end - begin).dot(q_.segment(begin, end - begin)), 0.0};
                       }).first;
-    const Sums next = update_residual(s.second / pq, false);
-    const double beta = next.second / s.second;
-    s = next;
-    parallel_blocks(static_cast<std::size_t>(n), kRowGrain, [&](std::size_t begin, std::size_t end) {
-      const auto i = static_cast<Eigen::Index>(begin), m = static_cast<Eigen::Index>(end - begin);
-      p_.segment(i, m) = z_.segment(i, m) + beta * p_.segment(i, m);
-    });
+    const double alpha = rz / pq;
+    rr = reduce(n, [&, alpha](Eigen::Index begin, Eigen::Index end) {
+           const auto i = begin, k = end - begin;
+           x.segment(i, k) += alpha * p_.segment(i, k);
+           r_.segment(i, k) -= alpha * q_.segment(i, k);
+           return Sums{r_.segment(i, k).squaredNorm(), 0.0};
+         }).first;
     ++iteration;
+    if (std::sqrt(rr) <= threshold) break;
+    m.apply(r_.data(), z_.data());
+    const double rz_next = dot(r_, z_);
+    const double beta = rz_next / rz;
+    rz = rz_next;
+    parallel_blocks(static_cast<std::size_t>(n), kRowGrain, [&](std::size_t begin, std::size_t end) {
+      const auto i = static_cast<Eigen::Index>(begin), k = static_cast<Eigen::Index>(end - begin);
+      p_.segment(i, k) = z_.segment(i, k) + beta * p_.segment(i, k);
+    });
   }
-  return {iteration, std::sqrt(s.first) / b_norm};
+  return {iteration, std::sqrt(rr) / b_norm};
 }
 
 }  // namespace plume

@@ -1,27 +1,28 @@
 #pragma once
 // Preconditioned conjugate gradient for the symmetric positive definite systems of the
-// implicit spring step: a row-major sparse matrix made of 3x3 blocks (one block row per
-// free particle), preconditioned by the inverses of its 3x3 diagonal blocks (block Jacobi:
-// it undoes each particle's own mass-spring coupling across x, y and z, which plain Jacobi
-// leaves to the iteration).
+// implicit spring step: a block-sparse matrix of 3x3 blocks (systems/block_sparse_matrix.hpp,
+// one block row per free particle) and a preconditioner M (systems/block_preconditioner.hpp:
+// block Jacobi, or aggregation multigrid).
 //
-//   r = b - A x,  z = P r,  p = z;  repeat:  a = r.z / p.Ap,  x += a p,  r -= a Ap,
-//   z = P r,  p = z + (r.z)_new / (r.z)_old p,   until |r| <= tolerance |b|.
+//   r = b - A x,  z = M^-1 r,  p = z;  repeat:  a = r.z / p.Ap,  x += a p,  r -= a Ap,
+//   until |r| <= tolerance |b|:  z = M^-1 r,  p = z + (r.z)_new / (r.z)_old p.
 //
-// Every vector loop is a parallel loop over rows; dot products are summed per fixed block
-// of kDotBlock rows and the partial sums added serially in block order, so the iterates are
-// bit-identical at any thread count. The work vectors are sized once (reserve) and reused:
-// a solve allocates nothing.
+// The stopping test is on the true residual r, whatever the preconditioner, so a stronger
+// preconditioner buys fewer iterations, never a looser answer. Every vector loop is a
+// parallel loop over rows; dot products are summed per fixed block of kDotBlock rows and
+// the partial sums added serially in block order, so the iterates are bit-identical at any
+// thread count. The work vectors are sized once (reserve) and reused: a solve allocates
+// nothing.
 #include <Eigen/Core>
-#include <Eigen/SparseCore>
 #include <vector>
+
+#include "systems/block_preconditioner.hpp"
+#include "systems/block_sparse_matrix.hpp"
 
 namespace plume {
 
 class BlockConjugateGradient {
  public:
-  using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
-
   struct Result {
     int iterations = 0;
     double relative_residual = 0.0;  // |b - A x| / |b|
@@ -31,9 +32,9 @@ class BlockConjugateGradient {
   void reserve(Eigen::Index unknowns);
 
   // Solves A x = b starting from the guess in x, to |b - A x| <= tolerance |b| or
-  // max_iterations. block_inverse[i] is the inverse of A's i-th 3x3 diagonal block.
-  Result solve(const Matrix& a, const std::vector<Eigen::Matrix3d>& block_inverse, const Eigen::VectorXd& b,
-               Eigen::VectorXd& x, double tolerance, int max_iterations);
+  // max_iterations.
+  Result solve(const BlockSparseMatrix& a, BlockPreconditioner& m, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+               double tolerance, int max_iterations);
 
  private:
   struct Sums {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "core/parallel.hpp"
 #include "core/particle_block.hpp"
@@ -18,6 +19,9 @@ constexpr std::size_t kAssemblyGrain = 64;
 // A cap on conjugate-gradient iterations: the stiff cloths of the tests converge in a few
 // hundred; a solve that reaches the cap keeps its best iterate.
 constexpr int kMaxIterations = 1000;
+// A coupling is strong for the multigrid's aggregates when its spring is at least half as
+// stiff as the particle's stiffest.
+constexpr float kStrongCoupling = 0.5f;
 
 // df_a/dx_a and df_a/dv_a of one spring, seen from its end a (symmetric in a and b).
 struct SpringJacobian {
@@ -58,41 +62,54 @@ void SpringImplicitEuler::build_pattern(const SpringSet& springs, const float* i
   incidence_start_.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) incidence_start_[i + 1] = incidence_start_[i] + static_cast<std::uint32_t>(springs.incidences(i).size());
   block_of_incidence_.assign(incidence_start_[n], -1);
-  diagonal_block_.assign(particle_of_.size(), 0);
 
-  std::vector<Eigen::Triplet<double>> triplets;
-  std::vector<std::int32_t> neighbours;
+  std::vector<std::vector<std::uint32_t>> neighbours(particle_of_.size());
+  for (std::size_t f = 0; f < particle_of_.size(); ++f) {
+    std::vector<std::uint32_t>& row = neighbours[f];
+    row.assign(1, static_cast<std::uint32_t>(f));
+    for (std::uint32_t code : springs.incidences(particle_of_[f])) {
+      if (const std::int32_t j = unknown_of_[other_end(code)]; j >= 0) row.push_back(static_cast<std::uint32_t>(j));
+    }
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+  }
+  system_.set_pattern(particle_of_.size(), [&](std::size_t f) { return std::span<const std::uint32_t>(neighbours[f]); });
   for (std::size_t f = 0; f < particle_of_.size(); ++f) {
     const std::uint32_t i = particle_of_[f];
-    neighbours.assign(1, static_cast<std::int32_t>(f));
-    for (std::uint32_t code : springs.incidences(i)) {
-      if (unknown_of_[other_end(code)] >= 0) neighbours.push_back(unknown_of_[other_end(code)]);
-    }
-    std::sort(neighbours.begin(), neighbours.end());
-    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-    const auto slot = [&](std::int32_t unknown) {
-      return static_cast<std::int32_t>(std::lower_bound(neighbours.begin(), neighbours.end(), unknown) - neighbours.begin());
-    };
-    diagonal_block_[f] = slot(static_cast<std::int32_t>(f));
+    const auto* first = system_.column.data() + system_.row_start[f];
+    const auto* last = system_.column.data() + system_.row_start[f + 1];
     const auto codes = springs.incidences(i);
     for (std::size_t k = 0; k < codes.size(); ++k) {
       const std::int32_t j = unknown_of_[other_end(codes[k])];
-      block_of_incidence_[incidence_start_[i] + k] = j >= 0 ? slot(j) : -1;
+      block_of_incidence_[incidence_start_[i] + k] =
+          j >= 0 ? static_cast<std::int32_t>(std::lower_bound(first, last, static_cast<std::uint32_t>(j)) - system_.column.data())
+                 : -1;
     }
-    for (std::int32_t j : neighbours) {
-      for (int a = 0; a < 3; ++a) {
-        for (int b = 0; b < 3; ++b) triplets.emplace_back(3 * static_cast<int>(f) + a, 3 * j + b, 0.0);
+  }
+  // Multigrid aggregates follow each particle's stiffest springs (a cloth's stretch springs,
+  // not its shear and bend ones): error smooth along them is what block Jacobi leaves.
+  std::vector<float> stiffness(system_.column.size(), 0.0f);
+  std::vector<std::uint8_t> strong(system_.column.size(), 0);
+  for (std::size_t f = 0; f < particle_of_.size(); ++f) {
+    const std::uint32_t i = particle_of_[f];
+    const auto codes = springs.incidences(i);
+    float stiffest = 0.0f;
+    for (std::size_t k = 0; k < codes.size(); ++k) {
+      const float k_s = springs.springs()[codes[k] / 2].stiffness;
+      stiffest = std::max(stiffest, k_s);
+      if (const std::int32_t b = block_of_incidence_[incidence_start_[i] + k]; b >= 0) {
+        stiffness[static_cast<std::size_t>(b)] = std::max(stiffness[static_cast<std::size_t>(b)], k_s);
       }
+    }
+    for (std::uint32_t b = system_.row_start[f]; b < system_.row_start[f + 1]; ++b) {
+      strong[b] = stiffness[b] >= kStrongCoupling * stiffest ? 1 : 0;
     }
   }
   const auto unknowns = static_cast<Eigen::Index>(3 * particle_of_.size());
-  system_.resize(unknowns, unknowns);
-  system_.setFromTriplets(triplets.begin(), triplets.end());
-  system_.makeCompressed();
   rhs_.setZero(unknowns);
   dv_.setZero(unknowns);
-  block_inverse_.assign(particle_of_.size(), Mat3::Identity());
   solver_.reserve(unknowns);
+  preconditioner_.build(system_, std::move(strong));
   mass_norm_ = 0.0;
   for (std::uint32_t i : particle_of_) mass_norm_ += 3.0 / (double(inverse_mass[i]) * inverse_mass[i]);
   mass_norm_ = std::sqrt(mass_norm_);
@@ -141,18 +158,10 @@ void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpa
   accumulate_forces(model, state, mass, t);
   const double drag = velocity_damping(model.forces);  // df/dv = -drag I from the fields
 
-  double* values = system_.valuePtr();
-  const auto* outer = system_.outerIndexPtr();
   parallel_blocks(particle_of_.size(), kAssemblyGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
       const std::uint32_t i = particle_of_[f];
-      const auto row = [&](int a) { return values + outer[3 * f + a]; };
-      for (int a = 0; a < 3; ++a) std::fill(row(a), values + outer[3 * f + a + 1], 0.0);
-      const auto add_block = [&](std::int32_t slot, const Mat3& m) {
-        for (int a = 0; a < 3; ++a) {
-          for (int b = 0; b < 3; ++b) row(a)[3 * slot + b] += m(a, b);
-        }
-      };
+      for (std::uint32_t b = system_.row_start[f]; b < system_.row_start[f + 1]; ++b) system_.blocks[b].setZero();
       Mat3 diagonal = (mass[i] + h * drag) * Mat3::Identity();
       Vec3 rhs = h * Vec3(f_[0][i], f_[1][i], f_[2][i]);
       const Vec3 xi = at(state, i), vi = velocity_at(state, i);
@@ -163,17 +172,19 @@ void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpa
         const SpringJacobian jac = spring_jacobian(s, xi - at(state, j));
         const Mat3 coupling = h * jac.dv + h * h * jac.dx;
         diagonal -= coupling;
-        if (const std::int32_t slot = block_of_incidence_[incidence_start_[i] + k]; slot >= 0) add_block(slot, coupling);
+        if (const std::int32_t block = block_of_incidence_[incidence_start_[i] + k]; block >= 0) {
+          system_.blocks[static_cast<std::size_t>(block)] += coupling;
+        }
         rhs += h * h * (jac.dx * (vi - velocity_at(state, j)));
       }
-      add_block(diagonal_block_[f], diagonal);
-      block_inverse_[f] = diagonal.inverse();
+      system_.blocks[system_.diagonal[f]] += diagonal;
       rhs_.segment<3>(static_cast<Eigen::Index>(3 * f)) = rhs;
     }
   });
+  preconditioner_.update();
 }
 
-// Block-Jacobi preconditioned conjugate gradient for dv, warm-started from the last step's.
+// Multigrid-preconditioned conjugate gradient for dv, warm-started from the last step's.
 void SpringImplicitEuler::solve() {
   // The residual is a momentum, about M times the velocity error. Solve to a velocity error
   // of ~10 um/s (at 60 Hz 0.17 um a step, below what float positions near 2 m resolve), or
@@ -182,7 +193,7 @@ void SpringImplicitEuler::solve() {
   const double rhs_norm = rhs_.norm();
   const double tolerance = std::clamp(rhs_norm > 0.0 ? 1e-5 * mass_norm_ / rhs_norm : 1.0, 1e-6, 0.5);
   const BlockConjugateGradient::Result solved =
-      solver_.solve(system_, block_inverse_, rhs_, dv_, tolerance, kMaxIterations);
+      solver_.solve(system_, preconditioner_, rhs_, dv_, tolerance, kMaxIterations);
   iterations_ = solved.iterations;
   residual_ = solved.relative_residual;
 }

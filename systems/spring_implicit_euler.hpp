@@ -16,16 +16,17 @@
 // for a fully constrained particle: their dv is zero, so their rows and columns leave the
 // system. The sparsity pattern is built once per pinning; each step fills the values in
 // parallel, one particle's rows per task (each row gathers its own springs: no races), and
-// solves in double precision by block-Jacobi preconditioned conjugate gradient
-// (block_conjugate_gradient.hpp), warm-started from the previous step's dv. After the first
+// solves in double precision by conjugate gradient (block_conjugate_gradient.hpp),
+// preconditioned by aggregation multigrid (aggregation_multigrid.hpp: a stiff cloth's
+// solve drops from ~200 block-Jacobi iterations to a few dozen) and warm-started from the
+// previous step's dv. After the first
 // step (or a change of pinning) a step allocates nothing, and its result does not depend
 // on the thread count.
 //
 // A step reads as its three phases: assemble (the pattern when the pinning changed, the
 // forces, then the block rows of the system and its right-hand side), solve (the block
 // conjugate gradient for dv) and apply (v += dv, then x += h v).
-#include <Eigen/LU>
-#include <Eigen/SparseCore>
+#include <Eigen/Core>
 
 #include <cstddef>
 #include <cstdint>
@@ -33,7 +34,9 @@
 
 #include "core/aligned_buffer.hpp"
 #include "core/particle_span.hpp"
+#include "systems/aggregation_multigrid.hpp"
 #include "systems/block_conjugate_gradient.hpp"
+#include "systems/block_sparse_matrix.hpp"
 #include "systems/particle_model.hpp"
 
 namespace plume {
@@ -61,17 +64,14 @@ class SpringImplicitEuler {
   void build_pattern(const SpringSet& springs, const float* inverse_mass, std::size_t n);
   void accumulate_forces(const ParticleModel& model, const ParticleSpan& state, const float* mass, double t);
 
-  using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
-
   std::vector<std::uint8_t> pinned_;            // the pinning the pattern was built for
   std::vector<std::int32_t> unknown_of_;        // particle -> free index, -1 if pinned
   std::vector<std::uint32_t> particle_of_;      // free index -> particle
-  std::vector<std::int32_t> block_of_incidence_;  // per incidence: neighbour block slot, -1 if pinned
+  std::vector<std::int32_t> block_of_incidence_;  // per incidence: the neighbour's block, -1 if pinned
   std::vector<std::uint32_t> incidence_start_;  // particle -> first incidence (as in SpringSet)
-  std::vector<std::int32_t> diagonal_block_;    // free index -> slot of its diagonal block
-  Matrix system_;
+  BlockSparseMatrix system_;  // one block row per free particle
   Eigen::VectorXd rhs_, dv_;
-  std::vector<Eigen::Matrix3d> block_inverse_;  // free index -> inverse of its diagonal block
+  AggregationMultigrid preconditioner_;
   BlockConjugateGradient solver_;
   double mass_norm_ = 0.0;  // sqrt(sum m^2) over the free particles' degrees of freedom
   AlignedBuffer<float> f_[3];

@@ -1,0 +1,40 @@
+#pragma once
+// A preconditioner for the conjugate gradient on a block system: z = M^-1 r for a fixed
+// symmetric positive definite M that approximates A. Block Jacobi (M = A's 3x3 diagonal
+// blocks) undoes each particle's own coupling across x, y and z; aggregation multigrid
+// (systems/aggregation_multigrid.hpp) also removes the smooth, cloth-wide error that block
+// Jacobi leaves to hundreds of iterations.
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <vector>
+
+#include "core/parallel.hpp"
+
+namespace plume {
+
+class BlockPreconditioner {
+ public:
+  virtual ~BlockPreconditioner() = default;
+  // z = M^-1 r over 3 * rows values; writes every z, reads no z.
+  virtual void apply(const double* r, double* z) = 0;
+};
+
+class BlockJacobi final : public BlockPreconditioner {
+ public:
+  // inverse[i] is the inverse of A's i-th diagonal block; it must outlive the use.
+  explicit BlockJacobi(const std::vector<Eigen::Matrix3d>& inverse) : inverse_(inverse) {}
+
+  void apply(const double* r, double* z) override {
+    parallel_blocks(inverse_.size(), kStreamGrain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        Eigen::Map<Eigen::Vector3d>(z + 3 * i) = inverse_[i] * Eigen::Map<const Eigen::Vector3d>(r + 3 * i);
+      }
+    });
+  }
+
+ private:
+  const std::vector<Eigen::Matrix3d>& inverse_;
+};
+
+}  // namespace plume
