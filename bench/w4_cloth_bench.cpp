@@ -1,5 +1,6 @@
 // W4 cloth: DESIGN's 64 x 64 cloth (bench/w4_cloth.hpp) at dt = 1/60 s, time per step for
-// each integrator. Only implicit Euler is stable at this step (see plume_w4_stability for
+// each integrator, with the largest spring stretch at the end (and implicit Euler's mean
+// conjugate-gradient iterations a step). Only implicit Euler is stable at this step (see plume_w4_stability for
 // each method's largest stable step); the explicit methods' state runs off to infinity
 // within a few steps, so whenever it is no longer finite the cloth is put back to its
 // starting state, untimed, and the benchmark times the arithmetic of steps on a sane state.
@@ -33,9 +34,10 @@ void w4(benchmark::State& state, Integrator method) {
   };
   arena().execute([&] { cloth.step(method, kW4Step); });  // warm-up sizes the scratch
   restart();
-  std::int64_t restarts = 0, steps = 0;
+  std::int64_t restarts = 0, steps = 0, iterations = 0;
   for (auto _ : state) {
     arena().execute([&] { cloth.step(method, kW4Step); });
+    iterations += cloth.last_solver_iterations();
     if (++steps % kCheckEvery == 0) {
       state.PauseTiming();
       if (!state_is_finite(pool)) {
@@ -50,7 +52,7 @@ void w4(benchmark::State& state, Integrator method) {
   state.counters["restarts"] = static_cast<double>(restarts);
   state.counters["stable"] = state_is_finite(pool) && max_spring_stretch(cloth) < 1.5 ? 1 : 0;
   state.counters["max_stretch"] = max_spring_stretch(cloth);
-  if (method == Integrator::implicit_euler) state.counters["cg_iterations"] = cloth.last_solver_iterations();
+  if (method == Integrator::implicit_euler) state.counters["cg_iterations"] = static_cast<double>(iterations) / steps;
 }
 
 void register_w4() {

@@ -27,7 +27,7 @@ constexpr double kSmoothing = 0.8;
 // Unsmoothed aggregation's piecewise-constant coarse velocities fit smooth error only in
 // steps, so the coarse correction falls short of the error it aims at; lengthening it by
 // 1.5 (below 2, where the two-level cycle would stop contracting) cut the 64 x 64 cloth's
-// iterations by a fifth.
+// iterations from 44 to 36 a step (29 to 25 with the W-cycle).
 constexpr double kCoarseScale = 1.5;
 // Block rows a task, as in the block-sparse product: ~50 us of work.
 constexpr std::size_t kRowGrain = 512;
@@ -56,6 +56,8 @@ void AggregationMultigrid::build(const BlockSparseMatrix& fine, std::vector<std:
     level.r.setZero(n);
     level.z.setZero(n);
     level.w.setZero(n);
+    level.r_first.setZero(n);
+    level.z_first.setZero(n);
     if (k + 1 == levels_.size()) {
       level.aggregate_of.clear();
       coarsest_.setZero(n, n);
@@ -201,6 +203,22 @@ void AggregationMultigrid::cycle(std::size_t k) {
     }
   });
   cycle(k + 1);
+  if (k + 2 < levels_.size()) {
+    // W-cycle: a second cycle on the next level's residual, z_c += B (r_c - A_c z_c). The
+    // coarse levels are a fifth of the work and less, and their second pass took the W4
+    // cloth from 36 to 25 iterations a step.
+    const BlockSparseMatrix& c = *next.matrix;
+    next.r_first = next.r;
+    next.z_first = next.z;
+    parallel_blocks(c.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        next.r.segment<3>(static_cast<Eigen::Index>(3 * i)) =
+            next.r_first.segment<3>(static_cast<Eigen::Index>(3 * i)) - c.row_times(i, next.z_first.data());
+      }
+    });
+    cycle(k + 1);
+    next.z += next.z_first;
+  }
   // Prolongation and post-smoothing at once: with u = w + P z_c (read row by row),
   // z = u + s D^-1 (r - A u).
   const double* coarse = next.z.data();

@@ -14,10 +14,12 @@
 // Aggregating again until a few dozen rows are left, the last level is solved by a dense
 // Cholesky factorisation.
 //
-// One preconditioning is a symmetric V-cycle: on each level z = w D^-1 r (block Jacobi
-// pre-smoothing from zero), r_c = P^T (r - A z), the next level solves for z_c,
-// z += P z_c, and z += w D^-1 (r - A z) (post-smoothing, the pre-smoothing's adjoint).
-// M^-1 is then a fixed symmetric positive definite operator, as conjugate gradient needs.
+// One preconditioning is a symmetric W-cycle: on each level z = w D^-1 r (block Jacobi
+// pre-smoothing from zero), r_c = P^T (r - A z), the next level solves for z_c (twice,
+// the second time for the first's residual, below the finest), z += s P z_c (s = 1.5
+// lengthens the piecewise-constant correction), and z += w D^-1 (r - A z) (post-smoothing,
+// the pre-smoothing's adjoint). M^-1 is then a fixed symmetric positive definite operator,
+// as conjugate gradient needs.
 // Every loop writes disjoint rows in a fixed order, so the result does not depend on the
 // thread count; the levels' storage is sized when built, so a step allocates nothing.
 #include <Eigen/Cholesky>
@@ -55,6 +57,7 @@ class AggregationMultigrid final : public BlockPreconditioner {
     std::vector<std::uint32_t> members;       // rows, grouped by aggregate, ascending
     std::vector<std::uint32_t> coarse_block;  // block -> the next level's block it adds to
     Eigen::VectorXd r, z, w;                  // this level's right-hand side, solution, scratch
+    Eigen::VectorXd r_first, z_first;         // the first cycle's, in a W-cycle
   };
 
   void coarsen(Level& level, Level& next);
