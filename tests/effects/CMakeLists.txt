@@ -56,12 +56,10 @@ plume_test_binary(plume_effects_tests
   render/depth_sort_test.cpp
   render/frame_pipeline_test.cpp
   render/png_file_test.cpp
-  render/renderer_test.cpp)
-target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals Plume::render OpenVDB::openvdb)
   render/renderer_test.cpp
   render/spring_surface_test.cpp
   render/surface_shading_test.cpp)
-target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals Plume::render)
+target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals Plume::render OpenVDB::openvdb)
 # allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
 target_link_options(plume_effects_tests PRIVATE "LINKER:--wrap=malloc")
 # The end-to-end tests run the built program on the example scenes.
