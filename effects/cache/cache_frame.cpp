@@ -26,22 +26,18 @@ void CacheFrame::append(const ParticleView& view) {
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(), [&view](std::size_t a, std::size_t b) { return view.id[a] < view.id[b]; });
 
-  // A column the layer lacks reads as its default.
-  const auto copy = [&order](std::vector<float>& to, std::span<const float> from, float absent) {
-    for (const std::size_t i : order) to.push_back(from.empty() ? absent : from[i]);
-  };
-  copy(x, view.x, 0.0f);
-  copy(y, view.y, 0.0f);
-  copy(z, view.z, 0.0f);
-  copy(vx, view.vx, 0.0f);
-  copy(vy, view.vy, 0.0f);
-  copy(vz, view.vz, 0.0f);
-  copy(red, view.red, 1.0f);
-  copy(green, view.green, 1.0f);
-  copy(blue, view.blue, 1.0f);
-  copy(alpha, view.alpha, 1.0f);
-  copy(size, view.size, 1.0f);
-  copy(age, view.age, 0.0f);
+  // Each column beside the view's, and what it reads as where the layer lacks it.
+  const struct {
+    std::vector<float>* to;
+    std::span<const float> from;
+    float absent;
+  } columns[] = {{&x, view.x, 0.0f},         {&y, view.y, 0.0f},         {&z, view.z, 0.0f},
+                 {&vx, view.vx, 0.0f},       {&vy, view.vy, 0.0f},       {&vz, view.vz, 0.0f},
+                 {&red, view.red, 1.0f},     {&green, view.green, 1.0f}, {&blue, view.blue, 1.0f},
+                 {&alpha, view.alpha, 1.0f}, {&size, view.size, 1.0f},   {&age, view.age, 0.0f}};
+  for (const auto& column : columns) {
+    for (const std::size_t i : order) column.to->push_back(column.from.empty() ? column.absent : column.from[i]);
+  }
   for (const std::size_t i : order) id.push_back(view.id[i]);
   layer.insert(layer.end(), order.size(), index);
   layer_start.push_back(id.size());
