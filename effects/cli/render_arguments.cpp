@@ -39,7 +39,7 @@ void size_value(RenderOptions& o, std::string_view option, std::string_view text
 
 using Option = OptionSpec<RenderOptions>;
 
-constexpr std::array<Option, 10> kOptions = {{
+constexpr std::array<Option, 11> kOptions = {{
     {"--out", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.out = file_value(n, v); }},
     {"--frames", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.frames = frames_value(n, v); }},
     {"--duration", true,
@@ -57,6 +57,7 @@ constexpr std::array<Option, 10> kOptions = {{
        o.seed = *seed;
      }},
     {"--force", false, [](RenderOptions& o, std::string_view, std::string_view) { o.force = true; }},
+    {"--springs", false, [](RenderOptions& o, std::string_view, std::string_view) { o.spring_lines = true; }},
 }};
 
 }  // namespace

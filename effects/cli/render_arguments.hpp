@@ -27,6 +27,7 @@ struct RenderOptions {
   std::optional<int> threads;                // else the scene's
   std::optional<std::uint64_t> seed;         // else the scene's
   bool force = false;                        // overwrite existing frames and files
+  bool spring_lines = false;                 // springs drawn as lines over cloth and jello
 };
 
 // `args` follow the word "render". Returns nothing for --help.

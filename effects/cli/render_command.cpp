@@ -159,7 +159,7 @@ void render(const RenderOptions& options, std::FILE* out) {
       static_cast<std::size_t>(std::max(threads, tbb::info::default_concurrency())));
   tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : threads);
 
-  Renderer renderer(options.width, options.height);
+  Renderer renderer(options.width, options.height, RenderStyle{.spring_lines = options.spring_lines});
   std::optional<VideoEncoder> video;
   if (video_file) video.emplace(video_file->temporary_path(), options.width, options.height, fps);
   std::optional<ContactSheet> sheet;
