@@ -327,7 +327,8 @@ bool Renderer::draw_surfaces(const RenderScene& scene, const ViewTransform& view
     }
   }
   if (line_data_.empty()) return false;
-  const Vec3f light = Vec3f(style_.light_direction[0], style_.light_direction[1], style_.light_direction[2]).normalized();
+  const std::array<float, 3>& towards = style_.light_direction;
+  const Vec3f light = Vec3f(towards[0], towards[1], towards[2]).normalized();
   surfaces_.use();
   set_view(surfaces_, view);
   glUniform3f(surfaces_.uniform("eye"), view.eye.x(), view.eye.y(), view.eye.z());

@@ -3,9 +3,10 @@
 //
 // A frame: clear to the background; draw the ground planes faintly, with depth; draw each
 // spring mesh's surface as lit, opaque triangles (spring_surface.hpp), with depth, and the
-// springs as lines where asked for or where they close no triangle; draw the alpha-blended sprites of every alpha layer together,
-// sorted back to front (premultiplied: ONE, ONE_MINUS_SRC_ALPHA); then the additive sprites
-// (ONE, ONE), whose order does not matter. Sprites test depth but do not write it, so the
+// springs as lines where asked for or where they close no triangle; draw the alpha-blended
+// sprites of every alpha layer but the surfaces' together, sorted back to front
+// (premultiplied: ONE, ONE_MINUS_SRC_ALPHA); then the additive sprites (ONE, ONE), whose
+// order does not matter. Sprites test depth but do not write it, so the
 // ground and cloth hide what is behind them while sprites never hide one another.
 //
 // Pools upload column by column into eight GL buffers, one per attribute. Additive layers

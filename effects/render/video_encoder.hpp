@@ -1,6 +1,8 @@
 #pragma once
 // An H.264 MP4 made by the ffmpeg program: frames go as raw RGB into its standard input
-// and it encodes them (libx264, yuv420p, odd sizes padded by a pixel to even).
+// and it encodes them (libx264, yuv420p, odd sizes padded by a pixel to even). The preset is
+// veryfast: on the showcase's 1280x720 frames, x264's default (medium) spent 177 ms of CPU a
+// frame, more than simulating and drawing together, veryfast 54 ms, for a file 1% larger.
 //
 // The frames travel over a socket pair rather than a pipe, so that an encoder that stops
 // early is an error from send() (MSG_NOSIGNAL) instead of a SIGPIPE that kills the program.

@@ -38,7 +38,9 @@ struct FlatCloth {
         z.push_back(0.0f);
         if (i + 1 < n) springs.insert(springs.end(), {at(i, j), at(i + 1, j)});
         if (j + 1 < n) springs.insert(springs.end(), {at(i, j), at(i, j + 1)});
-        if (i + 1 < n && j + 1 < n) springs.insert(springs.end(), {at(i, j), at(i + 1, j + 1), at(i + 1, j), at(i, j + 1)});
+        if (i + 1 < n && j + 1 < n) {
+          springs.insert(springs.end(), {at(i, j), at(i + 1, j + 1), at(i + 1, j), at(i, j + 1)});
+        }
       }
     }
     const std::size_t count = x.size();
