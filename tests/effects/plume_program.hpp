@@ -85,11 +85,9 @@ class PlumeProgram : public testing::Test {
   // Starts plume with `args` and returns at once with its process id, for finish(): as the
   // leader of a process group of its own, as a shell starts a job (signal -pid to reach
   // the job, as Ctrl-C does), with the stop signals' default actions, whatever the test
-  // runner's are.
-  pid_t start(const std::string& args, const std::string& out_name = "stdout",
-              const std::string& err_name = "stderr") const {
-    const std::string script = "exec '" + std::string(PLUME_EXECUTABLE) + "' " + args + " >'" +
-                               (dir_ / out_name).string() + "' 2>'" + (dir_ / err_name).string() + "'";
+  // runner's are, unless `setup` (shell commands ending in ';') changes them.
+  pid_t start(const std::string& args, const std::string& setup = "") const {
+    const std::string script = setup + " exec " + command(args, "");
     posix_spawnattr_t attributes;
     posix_spawnattr_init(&attributes);
     sigset_t signals;
@@ -108,12 +106,12 @@ class PlumeProgram : public testing::Test {
   }
 
   // Waits for a program start() began.
-  ProgramRun finish(pid_t pid, const std::string& out_name = "stdout", const std::string& err_name = "stderr") const {
+  ProgramRun finish(pid_t pid) const {
     int raw = 0;
     while (waitpid(pid, &raw, 0) < 0) {
       if (errno != EINTR) return {};
     }
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(dir_ / out_name), read_file(dir_ / err_name)};
+    return collect(raw);
   }
 
   std::string work(const std::string& name) const { return (dir_ / "work" / name).string(); }

@@ -39,7 +39,7 @@ constexpr const char* kScene = R"({
 })";
 
 // Longer than any test waits: the stop always comes first.
-const std::string kEndless = " --size 64x64 --frames 20000";
+const std::string kEndless = " --size 128x128 --frames 5000";
 const std::string kEndlessSteps = " --steps 1000000000 --dump-every 10";
 
 class InterruptedRun : public testing_support::PlumeProgram {
@@ -139,7 +139,12 @@ class StopSignal : public InterruptedRun, public testing::WithParamInterface<int
 
 TEST_P(StopSignal, ARenderWithVideoAndContactSheetStopsAndLeavesTheOldOutputs) {
   const int signal = GetParam();
-  ASSERT_EQ(plume(render_all("clip") + " --size 32x18 --frames 3").status, 0);
+  // An earlier clip, video and sheet (what they hold is beside the point: only that the
+  // stopped run leaves it).
+  fs::create_directories(work("clip"));
+  for (const std::string name : {"clip/frame_0000.png", "clip/frame_0001.png", "clip.mp4", "sheet.png"}) {
+    write(name, "the old " + name + "\n");
+  }
   const std::map<std::string, std::string> before = snapshot();
 
   const pid_t pid = start(render_all("clip") + " --force" + kEndless);
@@ -197,6 +202,21 @@ TEST_F(InterruptedRun, TheRunAfterAKilledRenderRemovesItsDebrisAndSucceeds) {
       << "the dead run's staging removed";
   EXPECT_EQ(names_in(""), (std::vector<std::string>{"clip", "clip.mp4", "sheet.png", "tiny.json"}))
       << "the dead run's temporaries removed";
+}
+
+// Under nohup SIGHUP is ignored, and stays so: the run goes on, and stops on SIGTERM.
+TEST_F(InterruptedRun, AHangupIgnoredWhenTheRunStartsStaysIgnored) {
+  const pid_t pid = start("simulate '" + scene_path("rain.json") + "' --dump " + q("state.csv") + kEndlessSteps,
+                          "trap '' HUP;");
+  ASSERT_TRUE(wait_until([&] { return !names_in("", ".state.csv.plume-").empty(); }));
+  kill(-pid, SIGHUP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  int raw = 0;
+  EXPECT_EQ(waitpid(pid, &raw, WNOHANG), 0) << "still running after SIGHUP";
+  kill(-pid, SIGTERM);
+  const ProgramRun run = finish(pid);
+  EXPECT_EQ(run.status, 128 + SIGTERM);
+  EXPECT_EQ(run.err, stop_line(SIGTERM));
 }
 
 // Ctrl-C reaches the job's process group: ffmpeg is outside it, so only plume hears it and
