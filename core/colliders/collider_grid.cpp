@@ -28,7 +28,11 @@ void ColliderGrid::build(std::span<const Aabb> bounds) {
   }
   cell_start_.clear();
   entries_.clear();
-  if (!any) return;
+  if (!any) {
+    // An empty domain: no step reaches it.
+    domain_ = {Aabb::everywhere().hi, Aabb::everywhere().lo};
+    return;
+  }
 
   // Cell edge: the median collider's size, grown until the grid has at most kMostCells.
   std::nth_element(extents_.begin(), extents_.begin() + static_cast<std::ptrdiff_t>(extents_.size() / 2), extents_.end());

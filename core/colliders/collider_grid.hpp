@@ -45,6 +45,9 @@ class ColliderGrid {
     }
   }
 
+  // Where the bounded colliders are (meaningless while there are none: then cells() is 0).
+  [[nodiscard]] const Aabb& domain() const noexcept { return domain_; }
+  [[nodiscard]] bool has_unbounded() const noexcept { return !unbounded_.empty(); }
   [[nodiscard]] std::size_t cells() const noexcept { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
 
  private:

@@ -1,6 +1,7 @@
 #include "core/colliders/collider_set.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include "core/colliders/collider_contact.hpp"
 
@@ -62,9 +63,16 @@ void ColliderSet::rebuild() {
   dirty_ = false;
 }
 
+// Steps that reach no collider's bounds are most steps: a branch-free test against the broad
+// phase's domain lists a group's particles that do, and only those walk the grid (a branch
+// per particle would be mispredicted half the time where the domain's edge cuts a group).
+constexpr std::size_t kGroup = 16;
+
 std::size_t ColliderSet::collide(const ParticleSpan& now, const ParticleSpan& start, std::uint8_t* dying) const noexcept {
+  const Aabb& domain = grid_.domain();
+  const bool everywhere = grid_.has_unbounded();
   std::size_t contacts = 0;
-  for (std::size_t i = 0; i < now.n; ++i) {
+  const auto collide_one = [&](std::size_t i) {
     const ParticleState began{{start.x[i], start.y[i], start.z[i]}, {start.vx[i], start.vy[i], start.vz[i]}};
     ParticleState state{{now.x[i], now.y[i], now.z[i]}, {now.vx[i], now.vy[i], now.vz[i]}};
     bool touched = false;
@@ -74,7 +82,7 @@ std::size_t ColliderSet::collide(const ParticleSpan& now, const ParticleSpan& st
       if (result == ContactResult::killed) dying[i] = 1;
       touched = touched || result != ContactResult::none;
     });
-    if (!touched) continue;
+    if (!touched) return;
     ++contacts;
     now.x[i] = state.position.x();
     now.y[i] = state.position.y();
@@ -82,6 +90,32 @@ std::size_t ColliderSet::collide(const ParticleSpan& now, const ParticleSpan& st
     now.vx[i] = state.velocity.x();
     now.vy[i] = state.velocity.y();
     now.vz[i] = state.velocity.z();
+  };
+  const float lx = domain.lo.x(), ly = domain.lo.y(), lz = domain.lo.z();
+  const float hx = domain.hi.x(), hy = domain.hi.y(), hz = domain.hi.z();
+  const float* __restrict x = now.x;
+  const float* __restrict y = now.y;
+  const float* __restrict z = now.z;
+  const float* __restrict x0 = start.x;
+  const float* __restrict y0 = start.y;
+  const float* __restrict z0 = start.z;
+  for (std::size_t group = 0; group < now.n; group += kGroup) {
+    const std::size_t count = std::min(now.n - group, kGroup);
+    if (everywhere) {
+      for (std::size_t i = group; i < group + count; ++i) collide_one(i);
+      continue;
+    }
+    // The group's particles whose steps reach the domain, listed without a branch.
+    std::uint32_t near[kGroup];
+    std::size_t nearby = 0;
+    for (std::size_t g = 0; g < count; ++g) {
+      const std::size_t i = group + g;
+      const bool out = (std::max(x[i], x0[i]) < lx) | (std::min(x[i], x0[i]) > hx) | (std::max(y[i], y0[i]) < ly) |
+                       (std::min(y[i], y0[i]) > hy) | (std::max(z[i], z0[i]) < lz) | (std::min(z[i], z0[i]) > hz);
+      near[nearby] = static_cast<std::uint32_t>(i);
+      nearby += out ? 0u : 1u;
+    }
+    for (std::size_t k = 0; k < nearby; ++k) collide_one(near[k]);
   }
   return contacts;
 }

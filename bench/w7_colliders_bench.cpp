@@ -1,0 +1,134 @@
+// W7 colliders: W1's rain block (gravity, drag f = -0.1 v, ground plane y = 0 with
+// restitution 0.5, dt = 1/240 s, explicit Euler) against 64 spheres, 64 boxes and a height
+// field spread over the block's 100 m x 100 m. Time per step, beside W1/euler/N.
+//
+// W7/broad_phase/<colliders>: the same block against that many spheres over the same area
+// (each a metre across), for what the broad phase costs as colliders grow;
+// W7/grid_build/<colliders>: one rebuild of the grid over them, what a moving collider costs.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "bench/bench_arena.hpp"
+#include "emitters/rain_block.hpp"
+#include "systems/particle_system.hpp"
+
+namespace plume::bench {
+namespace {
+
+constexpr double kStep = 1.0 / 240.0;
+
+ParticleModel w1_model() {
+  ParticleModel model;
+  model.forces = {Gravity{{0.0f, -9.81f, 0.0f}}, Drag{0.1f}};
+  Plane ground;
+  ground.restitution = 0.5f;
+  model.planes = {ground};
+  return model;
+}
+
+// Position k of `count` on a square lattice over x, z in [-50, 50].
+Vec3f lattice(int k, int count, float y) {
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
+  const float pitch = 100.0f / static_cast<float>(side);
+  return {-50.0f + pitch * (0.5f + static_cast<float>(k % side)), y,
+          -50.0f + pitch * (0.5f + static_cast<float>(k / side))};
+}
+
+Collider rock(const Vec3f& centre, float radius) {
+  Collider c;
+  c.shape = SolidSphere{centre, radius};
+  c.restitution = 0.3f;
+  c.friction = 0.4f;
+  return c;
+}
+
+// Rolling terrain, 129 x 129 samples over the block, up to 0.5 m high.
+Collider terrain() {
+  HeightField field;
+  field.origin = {-50.0f, 0.0f, -50.0f};
+  field.size_x = field.size_z = 100.0f;
+  field.height = 0.5f;
+  field.columns = field.rows = 129;
+  auto grey = std::make_shared<std::vector<float>>(field.columns * field.rows);
+  for (std::size_t j = 0; j < field.rows; ++j) {
+    for (std::size_t i = 0; i < field.columns; ++i) {
+      (*grey)[j * field.columns + i] =
+          0.25f * (2.0f + std::sin(0.3f * static_cast<float>(i)) + std::cos(0.2f * static_cast<float>(j)));
+    }
+  }
+  field.grey = grey;
+  Collider c;
+  c.shape = field;
+  c.restitution = 0.2f;
+  c.friction = 0.5f;
+  return c;
+}
+
+ColliderSet w7_colliders() {
+  ColliderSet set;
+  for (int k = 0; k < 64; ++k) set.add(rock(lattice(k, 64, 0.5f), 1.0f));
+  for (int k = 0; k < 64; ++k) {
+    Collider roof;
+    const Vec3f centre = lattice(k, 64, 3.0f) + Vec3f(6.25f, 0.0f, 6.25f);
+    roof.shape = SolidBox{centre, {1.5f, 0.2f, 1.0f}, Eigen::AngleAxisf(0.5f, Vec3f::UnitY()).toRotationMatrix()};
+    roof.restitution = 0.4f;
+    set.add(roof);
+  }
+  set.add(terrain());
+  return set;
+}
+
+void run(benchmark::State& state, ParticleModel model, std::size_t n) {
+  ParticleSystem system({n, {}}, std::move(model));
+  spawn_rain_block(system.pool(), n);
+  arena().execute([&] { system.step(Integrator::euler, kStep); });  // warm-up sizes the scratch
+  for (auto _ : state) arena().execute([&] { system.step(Integrator::euler, kStep); });
+  benchmark::DoNotOptimize(system.pool().column(Attribute::py));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+  state.counters["grid_cells"] = static_cast<double>(system.model().colliders.grid_cells());
+}
+
+void w7_colliders(benchmark::State& state) {
+  ParticleModel model = w1_model();
+  model.colliders = w7_colliders();
+  run(state, std::move(model), static_cast<std::size_t>(state.range(0)));
+}
+
+ColliderSet spheres(int count) {
+  ColliderSet set;
+  for (int k = 0; k < count; ++k) set.add(rock(lattice(k, count, 0.3f), 0.5f));
+  return set;
+}
+
+void w7_broad_phase(benchmark::State& state) {
+  ParticleModel model = w1_model();
+  model.colliders = spheres(static_cast<int>(state.range(0)));
+  run(state, std::move(model), 1'000'000);
+}
+
+void w7_grid_build(benchmark::State& state) {
+  ColliderSet set = spheres(static_cast<int>(state.range(0)));
+  Collider paddle = rock({0.0f, 1.0f, 0.0f}, 0.5f);
+  paddle.velocity = {1.0f, 0.0f, 0.0f};  // one moving collider makes every step rebuild
+  set.add(paddle);
+  for (auto _ : state) set.advance(static_cast<float>(kStep));
+  benchmark::DoNotOptimize(set.grid_cells());
+}
+
+void register_w7() {
+  benchmark::RegisterBenchmark("W7/colliders", w7_colliders)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("W7/broad_phase", w7_broad_phase)
+      ->Arg(1)->Arg(64)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("W7/grid_build", w7_grid_build)->Arg(1)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
+}
+
+const int registered = (register_w7(), 0);
+
+}  // namespace
+}  // namespace plume::bench
