@@ -93,27 +93,39 @@ std::size_t ColliderSet::collide(const ParticleSpan& now, const ParticleSpan& st
   };
   const float lx = domain.lo.x(), ly = domain.lo.y(), lz = domain.lo.z();
   const float hx = domain.hi.x(), hy = domain.hi.y(), hz = domain.hi.z();
-  const float* __restrict x = now.x;
-  const float* __restrict y = now.y;
-  const float* __restrict z = now.z;
-  const float* __restrict x0 = start.x;
-  const float* __restrict y0 = start.y;
-  const float* __restrict z0 = start.z;
+  const float* x = now.x;
+  const float* y = now.y;
+  const float* z = now.z;
+  const float* x0 = start.x;
+  const float* y0 = start.y;
+  const float* z0 = start.z;
   for (std::size_t group = 0; group < now.n; group += kGroup) {
     const std::size_t count = std::min(now.n - group, kGroup);
     if (everywhere) {
       for (std::size_t i = group; i < group + count; ++i) collide_one(i);
       continue;
     }
-    // The group's particles whose steps reach the domain, listed without a branch.
+    // Whether the steps reach the domain, first for the whole group at once (a loop without
+    // branches, vectorised), then, where some do, which, listed without a branch.
+    std::uint32_t reach[kGroup];
+    std::uint32_t any = 0;
+    for (std::size_t g = 0; g < count; ++g) {
+      const std::size_t i = group + g;
+      const std::uint32_t in = static_cast<std::uint32_t>(std::max(x[i], x0[i]) >= lx) &
+                               static_cast<std::uint32_t>(std::min(x[i], x0[i]) <= hx) &
+                               static_cast<std::uint32_t>(std::max(y[i], y0[i]) >= ly) &
+                               static_cast<std::uint32_t>(std::min(y[i], y0[i]) <= hy) &
+                               static_cast<std::uint32_t>(std::max(z[i], z0[i]) >= lz) &
+                               static_cast<std::uint32_t>(std::min(z[i], z0[i]) <= hz);
+      reach[g] = in;
+      any |= in;
+    }
+    if (any == 0) continue;
     std::uint32_t near[kGroup];
     std::size_t nearby = 0;
     for (std::size_t g = 0; g < count; ++g) {
-      const std::size_t i = group + g;
-      const bool out = (std::max(x[i], x0[i]) < lx) | (std::min(x[i], x0[i]) > hx) | (std::max(y[i], y0[i]) < ly) |
-                       (std::min(y[i], y0[i]) > hy) | (std::max(z[i], z0[i]) < lz) | (std::min(z[i], z0[i]) > hz);
-      near[nearby] = static_cast<std::uint32_t>(i);
-      nearby += out ? 0u : 1u;
+      near[nearby] = static_cast<std::uint32_t>(group + g);
+      nearby += reach[g];
     }
     for (std::size_t k = 0; k < nearby; ++k) collide_one(near[k]);
   }
