@@ -60,7 +60,7 @@ target_include_directories(plume_engine PUBLIC
 target_link_libraries(plume_engine
   PUBLIC TBB::tbb
   PRIVATE $<BUILD_INTERFACE:plume::options> $<BUILD_INTERFACE:Eigen3::Eigen>
-          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PNG::PNG)
 
 # The engine from inside: its internal headers ("core/...", "effects/...") and their
 # dependencies, for Plume's own renderer, accuracy study, programs, tests and benchmarks.

@@ -13,9 +13,10 @@ endfunction()
 plume_require(Eigen3 3.4 NO_MODULE)
 plume_require(TBB)
 plume_require(nlohmann_json 3.10)
+# Height-field colliders read grey PNGs.
+plume_require(PNG 1.6)
 
 if(plume_with_render)
-  plume_require(PNG 1.6)
   list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)  # FindOSMesa.cmake
   plume_require(OSMesa)
 endif()

@@ -14,6 +14,8 @@ target_sources(plume_engine PRIVATE
   presets/smoke_preset.cpp
   presets/snow_preset.cpp
   scene/closest_match.cpp
+  scene/collider_parsers.cpp
+  scene/grey_png.cpp
   scene/effect_spec.cpp
   scene/json_document.cpp
   scene/json_reader.cpp

@@ -34,7 +34,7 @@ std::string window(const EffectPlacement& p) {
 
 void check(const CheckOptions& options, std::FILE* out) {
   const SceneData scene = load_scene_data(options.scene);
-  const SceneContext context{scene.forces, scene.planes, scene.dt, scene.seed};
+  const SceneContext context{scene.forces, scene.planes, scene.dt, scene.seed, scene.colliders};
   std::fprintf(out, "scene      %s: valid\n", options.scene.c_str());
   std::fprintf(out, "steps      %llu of %.6g s (%.6g s), %s, seed %llu, %g fps\n",
                static_cast<unsigned long long>(scene.steps), scene.dt, static_cast<double>(scene.steps) * scene.dt,

@@ -42,7 +42,8 @@ GravitySources gravity_sources(const EffectSpec& d, std::span<const ForceField> 
 Effect build_effect(const EffectSpec& d, const SceneContext& scene) {
   const std::uint64_t seed = random_bits(scene.seed, name_key(d.name), 0);
   const BlueprintContext context{scene.forces, scene.planes, scene.dt,
-                                 static_cast<std::uint32_t>(random_bits(scene.seed, name_key(d.name), 1))};
+                                 static_cast<std::uint32_t>(random_bits(scene.seed, name_key(d.name), 1)),
+                                 scene.colliders};
   struct Builder {
     const EffectSpec& d;
     const SceneContext& scene;
@@ -50,7 +51,7 @@ Effect build_effect(const EffectSpec& d, const SceneContext& scene) {
     std::uint64_t seed;
 
     Effect operator()(const ParticlesEffect& e) const {
-      return Effect(d.name, d.type, d.placement, build_system(e, scene.forces, scene.planes));
+      return Effect(d.name, d.type, d.placement, build_system(e, scene.forces, scene.planes, scene.colliders));
     }
     Effect operator()(const ClothEffect& e) const {
       return Effect(d.name, d.type, d.placement, build_cloth_system(e, d.placement, scene.forces, scene.planes));

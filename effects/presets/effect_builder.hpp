@@ -5,6 +5,7 @@
 #include <span>
 #include <string_view>
 
+#include "core/colliders/collider.hpp"
 #include "core/forces/force_field.hpp"
 #include "core/plane_collider.hpp"
 #include "effects/presets/shared_forces.hpp"
@@ -18,6 +19,7 @@ struct SceneContext {
   std::span<const Plane> planes;       // the scene's, colliding with every effect first
   double dt = 1.0 / 240.0;
   std::uint64_t seed = 1;
+  std::span<const Collider> colliders;  // the scene's, colliding with every effect after the planes
 };
 
 // The effect's random numbers are keyed by the scene's seed and the effect's name, so an

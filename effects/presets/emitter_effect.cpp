@@ -75,6 +75,7 @@ LayerBlueprint emitter_effect_layer(std::string_view preset, const EmitterEffect
     ground.friction = p.ground_friction;
     model.planes.push_back(ground);
   }
+  model.colliders = ColliderSet({context.shared_colliders.begin(), context.shared_colliders.end()});
   model.look.colour = p.colour_over_life;
   model.look.alpha = p.alpha_over_life;
   // Flicker scales an alpha curve; without one, the birth alpha is the curve.

@@ -50,6 +50,7 @@ ParticleModel falling(const FireworksParameters& p, float drag, const BlueprintC
   ParticleModel model;
   model.forces = preset_forces(context.shared_forces, own);
   model.planes.assign(context.shared_planes.begin(), context.shared_planes.end());
+  model.colliders = ColliderSet({context.shared_colliders.begin(), context.shared_colliders.end()});
   return model;
 }
 

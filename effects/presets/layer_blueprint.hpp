@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 
+#include "core/colliders/collider.hpp"
 #include "core/forces/force_field.hpp"
 #include "core/particle_pool.hpp"
 #include "core/plane_collider.hpp"
@@ -32,6 +33,7 @@ struct BlueprintContext {
   std::span<const Plane> shared_planes;       // collide before the preset's own
   double dt = 1.0 / 240.0;                    // the step pools are sized for
   std::uint32_t noise_seed = 1;               // for the effect's turbulence
+  std::span<const Collider> shared_colliders;  // collide after the planes
 };
 
 }  // namespace plume

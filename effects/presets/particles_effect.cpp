@@ -3,6 +3,7 @@
 #include <array>
 #include <string>
 
+#include "effects/scene/collider_parsers.hpp"
 #include "effects/scene/named_choice.hpp"
 #include "effects/scene/physics_parsers.hpp"
 #include "effects/world/particle_budget.hpp"
@@ -87,7 +88,7 @@ std::size_t particle_count(const ParticlesEffect& effect) {
 }
 
 ParticlesEffect parse_particles_effect(const JsonObject& o) {
-  o.allow_only({"type", "name", "particles", "generate", "springs", "forces", "planes"});
+  o.allow_only({"type", "name", "particles", "generate", "springs", "forces", "planes", "colliders"});
   ParticlesEffect effect;
   const std::optional<JsonNode> given = o.find("particles");
   const std::optional<JsonNode> generated = o.find("generate");
@@ -106,17 +107,20 @@ ParticlesEffect parse_particles_effect(const JsonObject& o) {
   }
   if (const auto forces = o.find("forces")) effect.forces = parse_forces(*forces);
   if (const auto planes = o.find("planes")) effect.planes = parse_planes(*planes);
+  if (const auto colliders = o.find("colliders")) effect.colliders = parse_colliders(*colliders);
   return effect;
 }
 
 ParticleSystem build_system(const ParticlesEffect& effect, std::span<const ForceField> shared_forces,
-                            std::span<const Plane> shared_planes) {
+                            std::span<const Plane> shared_planes, std::span<const Collider> shared_colliders) {
   const std::size_t n = particle_count(effect);
   ParticleModel model;
   model.forces.assign(shared_forces.begin(), shared_forces.end());
   model.forces.insert(model.forces.end(), effect.forces.begin(), effect.forces.end());
   model.planes.assign(shared_planes.begin(), shared_planes.end());
   model.planes.insert(model.planes.end(), effect.planes.begin(), effect.planes.end());
+  for (const Collider& c : shared_colliders) model.colliders.add(c);
+  for (const Collider& c : effect.colliders) model.colliders.add(c);
   model.springs = SpringSet(effect.springs, n);
   ParticleSystem system(PoolDescription{n, ColumnGroup{}}, std::move(model));
 

@@ -6,12 +6,13 @@
 //    "particles": [{"x": [0, 1, 0], "v": [0, 0, 0], "mass": 1}, {"x": [1, 1, 0], "mass": 0}],
 //    "springs": [{"a": 0, "b": 1, "rest": 1.0, "ks": 100, "kd": 1}]}
 // Defaults: x and v [0, 0, 0], mass 1 (0 pins a particle), layout "w1", count 10000,
-// rest the particles' initial distance, ks 1, kd 0, no forces or planes of its own.
+// rest the particles' initial distance, ks 1, kd 0, no forces, planes or "colliders" of its own.
 #include <cstddef>
 #include <span>
 #include <variant>
 #include <vector>
 
+#include "core/colliders/collider.hpp"
 #include "core/forces/damped_spring.hpp"
 #include "core/forces/force_field.hpp"
 #include "core/plane_collider.hpp"
@@ -40,6 +41,7 @@ struct ParticlesEffect {
   std::vector<DampedSpring> springs;
   std::vector<ForceField> forces;
   std::vector<Plane> planes;
+  std::vector<Collider> colliders;
 };
 
 [[nodiscard]] std::size_t particle_count(const ParticlesEffect& effect);
@@ -47,9 +49,9 @@ struct ParticlesEffect {
 // Reads a "particles" entry of the scene's "effects".
 ParticlesEffect parse_particles_effect(const JsonObject& effect);
 
-// The effect's particle system, spawned and ready to step. The scene's shared forces and
-// planes act before the effect's own.
+// The effect's particle system, spawned and ready to step. The scene's shared forces,
+// planes and colliders act before the effect's own.
 ParticleSystem build_system(const ParticlesEffect& effect, std::span<const ForceField> shared_forces,
-                            std::span<const Plane> shared_planes);
+                            std::span<const Plane> shared_planes, std::span<const Collider> shared_colliders = {});
 
 }  // namespace plume

@@ -11,6 +11,7 @@
 #include <plume/scene_error.hpp>
 #include <plume/world_options.hpp>
 
+#include "effects/scene/collider_parsers.hpp"
 #include "effects/scene/float3_conversion.hpp"
 #include "effects/scene/json_document.hpp"
 #include "effects/scene/json_reader.hpp"
@@ -91,7 +92,7 @@ SceneData parse_scene_data(std::string_view text, std::string_view source_name) 
   const nlohmann::json document = parse_json_document(text, source);
   const JsonObject o = JsonNode(document, "", source).object({"dt", "substeps", "fps", "steps", "duration",
                                                               "integrator", "seed", "threads", "camera", "forces",
-                                                              "planes", "guard", "effects"});
+                                                              "planes", "colliders", "guard", "effects"});
   SceneData scene;
   scene.fps = o.get("fps", scene.fps, &JsonNode::positive_number);
   scene.dt = o.get("dt", scene.dt, &JsonNode::positive_number);
@@ -114,6 +115,7 @@ SceneData parse_scene_data(std::string_view text, std::string_view source_name) 
   if (const auto camera = o.find("camera")) scene.camera = parse_camera(*camera);
   if (const auto forces = o.find("forces")) scene.forces = parse_forces(*forces);
   if (const auto planes = o.find("planes")) scene.planes = parse_planes(*planes);
+  if (const auto colliders = o.find("colliders")) scene.colliders = parse_colliders(*colliders);
   if (const auto guard = o.find("guard")) scene.guard = parse_guard(*guard);
   if (const auto effects = o.find("effects")) scene.effects = parse_effects(*effects);
   return scene;

@@ -2,6 +2,7 @@
 // A scene: the effects to build and the settings to step them with, read from JSON.
 //   {"fps": 60, "substeps": 4, "duration": 10, "integrator": "symplectic_euler", "seed": 1,
 //    "threads": 0, "camera": {...}, "forces": [...], "planes": [...],
+//    "colliders": [...],
 //    "guard": {"on_fault": "stop", "max_position": 1e6, "max_speed": 1e5}, "effects": [...]}
 // Every key is optional (the defaults are the member initialisers below); unknown keys
 // are rejected at every level, and comments are allowed. The step is "dt" seconds, or
@@ -16,6 +17,7 @@
 
 #include <plume/camera.hpp>
 
+#include "core/colliders/collider.hpp"
 #include "core/forces/force_field.hpp"
 #include "core/integrator.hpp"
 #include "core/plane_collider.hpp"
@@ -36,6 +38,7 @@ struct SceneData {
   Camera camera;              // kept for the renderer
   std::vector<ForceField> forces;
   std::vector<Plane> planes;
+  std::vector<Collider> colliders;  // after the planes (collider_parsers.hpp)
   FaultPolicy guard;  // what the numerical guard does with a particle gone bad
   std::vector<EffectSpec> effects;  // names unique
 };

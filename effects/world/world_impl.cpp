@@ -90,7 +90,7 @@ constexpr double kStepTolerance = 1e-9;
 
 WorldImpl::WorldImpl(SceneData scene, WorldOptions options)
     : dt_(checked_dt(scene.dt)), fps_(scene.fps), integrator_(scene.integrator), camera_(scene.camera),
-      seed_(scene.seed), forces_(std::move(scene.forces)), planes_(std::move(scene.planes)),
+      seed_(scene.seed), forces_(std::move(scene.forces)), planes_(std::move(scene.planes)), colliders_(std::move(scene.colliders)),
       scene_effects_(std::move(scene.effects)), options_(checked(std::move(options))), guard_(scene.guard) {
   if (options_.arena != nullptr) {
     arena_ = options_.arena;
@@ -101,7 +101,7 @@ WorldImpl::WorldImpl(SceneData scene, WorldOptions options)
     own_arena_.emplace(concurrency);
     arena_ = &*own_arena_;
   }
-  const SceneContext context{forces_, planes_, dt_, seed_};
+  const SceneContext context{forces_, planes_, dt_, seed_, colliders_};
   effects_.reserve(scene_effects_.size());
   for (const EffectSpec& description : scene_effects_) {
     Slot slot{rules_for(description.name, description.type)};
@@ -189,7 +189,7 @@ WorldImpl::Template& WorldImpl::template_for(std::string_view effect) {
 // The template's instances go after every slot so far.
 WorldImpl::Template& WorldImpl::add_template(EffectSpec description) {
   const EffectRules rules = rules_for(description.name, description.type);
-  const SceneContext context{forces_, planes_, dt_, seed_};
+  const SceneContext context{forces_, planes_, dt_, seed_, colliders_};
   Template t{description.name, std::move(description), effects_.size(), rules.max_instances, 0};
   effects_.reserve(effects_.size() + t.slots);
   for (std::size_t i = 0; i < t.slots; ++i) {

@@ -162,6 +162,7 @@ class WorldImpl {
   std::uint64_t seed_;
   std::vector<ForceField> forces_;
   std::vector<Plane> planes_;
+  std::vector<Collider> colliders_;
   std::vector<EffectSpec> scene_effects_;
   WorldOptions options_;
   std::optional<tbb::task_arena> own_arena_;

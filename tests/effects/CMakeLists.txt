@@ -32,6 +32,7 @@ target_compile_definitions(plume_world_tests PRIVATE
 # Scene reading, the presets, the World's parts, the program and the renderer, with their internals.
 plume_test_binary(plume_effects_tests
   scene/closest_match_test.cpp
+  scene/collider_scene_test.cpp
   scene/json_document_test.cpp
   scene/scene_test.cpp
   scene/scene_errors_test.cpp
