@@ -31,7 +31,7 @@ FireworksParameters w2_fireworks() {
 
 void w2_fireworks_step(benchmark::State& state) {
   const EffectSpec description{"w2", "fireworks", EffectPlacement{}, FireworksEffect{w2_fireworks()}};
-  Effect effect = build_effect(description, SceneContext{{}, {}, kStep, 1});
+  Effect effect = build_effect(description, SceneContext{{}, {}, kStep, 1, {}});
   double t = 0.0;
   const auto step = [&] {
     effect.step(Integrator::euler, kStep);

@@ -20,7 +20,7 @@ endif()
 
 add_executable(plume_consumer main.cpp)
 target_compile_options(plume_consumer PRIVATE -Wall -Wextra -pedantic)
-# The engine alone: no renderer, so no OSMesa or libpng in the program.
+# The engine alone: no renderer, so no OSMesa in the program.
 target_link_libraries(plume_consumer PRIVATE Plume::engine)
 
 # Clips: Plume::render, as a tool that makes them links it.

@@ -2,7 +2,8 @@
 # Plume as a game gets it: installs an already-built build folder into a temporary prefix,
 # builds tests/consumer against it with find_package(Plume), and checks that
 #   - the consumer's World state hash equals `plume simulate SCENE --steps N --hash`;
-#   - the consumer, linking Plume::engine alone, links neither OSMesa nor libpng;
+#   - the consumer, linking Plume::engine alone, links no OSMesa (libpng it does: the
+#     engine reads height-field colliders from grey PNGs);
 #   - a second program, linking Plume::render (COMPONENTS render), draws a frame to a PNG.
 #   tests/consumer/check.sh [BUILD_DIR]     (default build/; .ci/run runs it after the tests)
 # Only the consumer is compiled; the prefix is removed afterwards.
@@ -30,7 +31,7 @@ if [ "$consumer" != "$cli" ]; then
   echo "consumer: the installed engine's hash differs from the CLI's" >&2
   exit 1
 fi
-if ldd "$work/build/plume_consumer" | grep -Ei 'osmesa|libpng'; then
+if ldd "$work/build/plume_consumer" | grep -Ei 'osmesa'; then
   echo "consumer: Plume::engine pulled in the renderer's libraries" >&2
   exit 1
 fi
