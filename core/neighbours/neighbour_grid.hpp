@@ -106,6 +106,10 @@ class NeighbourGrid {
   }
 
   // The 9 runs of cells around `cell` (3 x 3 rows of 3), in z, y, x order, skipping `skip`.
+  // A run is scanned in batches: first a branch-free loop over the candidates that vectorises
+  // and writes every one's slot to a small buffer, keeping it only where r2 < r^2 (a store
+  // and an add, no jump); then visit() for the kept ones. Most candidates (~5 in 6) fail,
+  // and a branch on each would mispredict as often as it is taken.
   template <class Visit>
   void visit_runs(float xi, float yi, float zi, std::array<std::size_t, 3> cell, std::size_t skip,
                   Visit& visit) const {
@@ -117,10 +121,21 @@ class NeighbourGrid {
       for (std::size_t y = iy > 0 ? iy - 1 : 0; y <= iy + 1 && y < ny; ++y) {
         const std::size_t row = nx * (y + ny * z);
         const std::uint32_t end = cell_start_[row + x1 + 1];
-        for (std::uint32_t t = cell_start_[row + x0]; t < end; ++t) {
-          const float dx = sx_[t] - xi, dy = sy_[t] - yi, dz = sz_[t] - zi;
-          const float r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 < r2_max && t != skip) visit(static_cast<std::size_t>(order_[t]), dx, dy, dz, r2);
+        for (std::uint32_t t = cell_start_[row + x0]; t < end;) {
+          constexpr std::uint32_t kBatch = 64;
+          std::uint32_t kept[kBatch];
+          std::uint32_t count = 0;
+          const std::uint32_t stop = end - t < kBatch ? end : t + kBatch;
+          for (; t < stop; ++t) {
+            const float dx = sx_[t] - xi, dy = sy_[t] - yi, dz = sz_[t] - zi;
+            kept[count] = t;
+            count += static_cast<std::uint32_t>((dx * dx + dy * dy + dz * dz < r2_max) & (t != skip));
+          }
+          for (std::uint32_t k = 0; k < count; ++k) {
+            const std::uint32_t s = kept[k];
+            const float dx = sx_[s] - xi, dy = sy_[s] - yi, dz = sz_[s] - zi;
+            visit(static_cast<std::size_t>(order_[s]), dx, dy, dz, dx * dx + dy * dy + dz * dz);
+          }
         }
       }
     }
