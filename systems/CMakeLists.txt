@@ -2,8 +2,10 @@ target_sources(plume_engine PRIVATE
   attributes_over_life.cpp
   block_conjugate_gradient.cpp
   cloth.cpp
+  fluid/sph_fluid.cpp
   jello.cpp
   mechanical_energy.cpp
+  interaction_step.cpp
   numerical_guard.cpp
   particle_system.cpp
   spring_implicit_euler.cpp

@@ -12,6 +12,8 @@
 #include "systems/particle_implicit_euler.hpp"
 #include "systems/particle_ode.hpp"
 #include "systems/phase_timer.hpp"
+#include "systems/fluid/sph_fluid.hpp"
+#include "systems/interaction_step.hpp"
 #include "systems/spring_implicit_euler.hpp"
 #include "systems/velocity_damping.hpp"
 
@@ -80,6 +82,8 @@ ParticleSystem::ParticleSystem(const PoolDescription& pool, ParticleModel model,
     : pool_(pool), model_(std::move(model)), time_(start_time), chunk_scratch_(std::make_unique<ChunkScratches>()),
       pool_scratch_(std::make_unique<Scratch>()) {
   check_look(model_.look, pool_);
+  if (!model_.interactions.empty()) interactions_ = std::make_unique<InteractionStep>(pool_.capacity());
+  if (model_.fluid) fluid_ = std::make_unique<SphFluid>(*model_.fluid, model_.planes, pool_.capacity());
 }
 
 ParticleSystem::~ParticleSystem() = default;
@@ -230,6 +234,15 @@ void ParticleSystem::compact() {
 }
 
 void ParticleSystem::step(Integrator method, double h) {
+  if (fluid_) {
+    timed(sink(timings_.interact), [&] { fluid_->step(pool_, h); });
+    particle_steps_ += pool_.alive();
+    time_ += h;
+    return;
+  }
+  if (interactions_) {
+    timed(sink(timings_.interact), [&] { interactions_->kick(model_.interactions, pool_, static_cast<float>(h)); });
+  }
   const std::size_t n = pool_.alive();
   if (model_.springs.empty()) {
     const std::size_t chunks = (n + kChunk - 1) / kChunk;

@@ -24,6 +24,12 @@
 // pass, serially: the dying are recorded in index order if deaths are kept (for sub-emitters)
 // and compacted away (ParticlePool::compact), so the survivors' order never depends on threads.
 //
+// A fluid model (model.fluid) is stepped by its own method instead, in the substeps its sound
+// speed needs (systems/fluid/sph_fluid.hpp); the integrator does not apply to it.
+//
+// Forces between particles (model.interactions) come first, pool-wide: a kick from the
+// neighbours of each particle (systems/interaction_step.hpp), timed into interact.
+//
 // So a step reads as its phases, each a function of its own and timed by timed()
 // (systems/phase_timer.hpp) into its StepTimings field while measuring: classify, integrate,
 // collide and age over each range of particles (advance_range), then compact over the pool.
@@ -48,6 +54,8 @@ namespace plume {
 inline constexpr std::size_t kChunk = 1024;
 
 class SpringImplicitEuler;
+class InteractionStep;
+class SphFluid;
 
 class ParticleSystem {
  public:
@@ -83,6 +91,8 @@ class ParticleSystem {
   [[nodiscard]] const StepTimings& timings() const noexcept { return timings_; }
   // Particles stepped, summed over steps: the work done, whatever the threads.
   [[nodiscard]] std::uint64_t particle_steps() const noexcept { return particle_steps_; }
+  // The liquid's method when the model is a fluid (its densities, pressures, substeps), else null.
+  [[nodiscard]] const SphFluid* fluid() const noexcept { return fluid_.get(); }
   // Conjugate-gradient iterations of the last implicit Euler step on springs (0 before one).
   [[nodiscard]] int last_solver_iterations() const noexcept;
 
@@ -117,6 +127,8 @@ class ParticleSystem {
   std::unique_ptr<ChunkScratches> chunk_scratch_;  // one per worker thread
   std::unique_ptr<Scratch> pool_scratch_;          // the coupled path's, pool-wide
   std::unique_ptr<SpringImplicitEuler> implicit_;  // the coupled path's implicit solver, made on first use
+  std::unique_ptr<InteractionStep> interactions_;  // forces between neighbours, when the model has any
+  std::unique_ptr<SphFluid> fluid_;                // the liquid's method, when the model is a fluid
   bool keep_deaths_ = false;
   std::vector<ParticleDeath> deaths_;
   bool measuring_ = false;

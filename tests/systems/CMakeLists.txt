@@ -13,5 +13,7 @@ plume_test_binary(plume_systems_tests
   numerical_guard_test.cpp
   particle_euler_test.cpp
   reference_problems_test.cpp
-  accuracy_study_test.cpp)
+  accuracy_study_test.cpp
+  interaction_forces_test.cpp
+  sph_fluid_test.cpp)
 target_link_libraries(plume_systems_tests PRIVATE plume::engine_internals plume::accuracy)
