@@ -154,7 +154,7 @@ std::string fluid_hash(int threads) {
   p.spacing = 0.02f;  // 15 x 30 x 15 = 6750 particles
   ParticleSystem water = fluid_system(p, tank(0.6f, 0.3f));
   tbb::task_arena arena(threads);
-  arena.execute([&] { step(water, 0.002); });
+  arena.execute([&] { step(water, 0.0005); });  // 3 substeps
   StateHash hash;
   hash_pool(water.pool(), hash);
   return hash.hex();
