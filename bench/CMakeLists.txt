@@ -8,6 +8,7 @@ add_executable(plume_bench
   w4_cloth_bench.cpp
   w5_game_loop_bench.cpp
   w6_render_bench.cpp
+  w8_interaction_bench.cpp
   ${PROJECT_SOURCE_DIR}/tests/core/allocation_counter.cpp)
 # OSMesa: W6's bare draw calls OpenGL itself; Boost: the W1 and accuracy peers run Odeint.
 target_link_libraries(plume_bench PRIVATE

@@ -7,6 +7,7 @@ target_sources(plume_engine PRIVATE
   presets/emitter_effect.cpp
   presets/fire_preset.cpp
   presets/fireworks_preset.cpp
+  presets/fluid_effect.cpp
   presets/jello_effect.cpp
   presets/particles_effect.cpp
   presets/preset_catalogue.cpp

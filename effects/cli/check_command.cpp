@@ -10,6 +10,7 @@
 #include "effects/scene/float3_conversion.hpp"
 #include "effects/scene/scene_data.hpp"
 #include "effects/world/particle_budget.hpp"
+#include "systems/fluid/sph_fluid.hpp"
 
 namespace plume::cli {
 namespace {
@@ -71,7 +72,14 @@ void check(const CheckOptions& options, std::FILE* out) {
                                                                   static_cast<double>(capacity));
       const ParticleModel& model = system ? system->model() : layer.blueprint.model;
       std::fprintf(out, "  pool %-9s %zu particles, %s, %zu forces, %zu planes\n", layer.blueprint.name.c_str(),
-                   capacity, megabytes(bytes).c_str(), model.forces.size(), model.planes.size());
+                   capacity, megabytes(bytes).c_str(), model.forces.size() + model.interactions.size(),
+                   model.planes.size());
+      if (const SphFluid* fluid = system ? system->fluid() : nullptr) {
+        // The fluid's own step: how many substeps its sound speed needs inside the scene's.
+        std::fprintf(out, "  fluid     SPH, sound speed %.3g m/s: %d substeps of %.3g s a step (stable to %.3g s)\n",
+                     static_cast<double>(fluid->sound_speed()), fluid->substeps(scene.dt),
+                     scene.dt / fluid->substeps(scene.dt), fluid->max_stable_step());
+      }
     }
     for (const ParameterValue& p : parameter_values(description)) {
       std::fprintf(out, "  %-22s %s\n", std::string(p.name).c_str(), p.value.dump().c_str());

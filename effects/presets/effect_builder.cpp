@@ -29,6 +29,7 @@ GravitySources gravity_sources(const EffectSpec& d, std::span<const ForceField> 
     GravitySources operator()(const ParticlesEffect& e) const { return {0, gravity_count(e.forces), false}; }
     GravitySources operator()(const ClothEffect& e) const { return preset(e.parameters.gravity); }
     GravitySources operator()(const JelloEffect& e) const { return preset(e.parameters.gravity); }
+    GravitySources operator()(const FluidEffect& e) const { return preset(e.parameters.gravity); }
     GravitySources operator()(const EmitterEffect& e) const { return preset(e.parameters.gravity); }
     GravitySources operator()(const FireworksEffect& e) const { return preset(e.parameters.gravity); }
     // A zero gravity is none: the presets add no field for it.
@@ -57,6 +58,9 @@ Effect build_effect(const EffectSpec& d, const SceneContext& scene) {
     }
     Effect operator()(const JelloEffect& e) const {
       return Effect(d.name, d.type, d.placement, build_jello_system(e, d.placement, scene.forces, scene.planes));
+    }
+    Effect operator()(const FluidEffect& e) const {
+      return Effect(d.name, d.type, d.placement, build_fluid_system(e, scene.forces, scene.planes));
     }
     Effect operator()(const EmitterEffect& e) const {
       std::vector<LayerBlueprint> layers;

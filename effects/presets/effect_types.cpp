@@ -5,6 +5,7 @@
 #include "effects/presets/cloth_effect.hpp"
 #include "effects/presets/emitter_effect.hpp"
 #include "effects/presets/fireworks_preset.hpp"
+#include "effects/presets/fluid_effect.hpp"
 #include "effects/presets/jello_effect.hpp"
 #include "effects/presets/particles_effect.hpp"
 #include "effects/presets/preset_parameter.hpp"
@@ -42,7 +43,7 @@ std::vector<ParameterValue> defaults_of() {
   return parameter_values(EffectSpec{{}, {}, {}, Kind{}});
 }
 
-constexpr std::array<NamedChoice<EffectType>, 7> kEffectTypes = {{
+constexpr std::array<NamedChoice<EffectType>, 8> kEffectTypes = {{
     {"particles",
      {[](const JsonObject& o) -> EffectKind { return parse_particles_effect(o); }, Placed::no,
       "a fixed set of particles, given or generated (README: Scene files)", nullptr, CullPolicy::never}},
@@ -69,6 +70,10 @@ constexpr std::array<NamedChoice<EffectType>, 7> kEffectTypes = {{
     {"jello",
      {[](const JsonObject& o) -> EffectKind { return parse_jello_effect(o); }, Placed::position,
       "a spring-mass cube with structural, shear and bend springs", defaults_of<JelloEffect>, CullPolicy::never}},
+    {"fluid",
+     {[](const JsonObject& o) -> EffectKind { return parse_fluid_effect(o); }, Placed::no,
+      "a block of liquid by SPH that splashes, settles and holds its volume (README: Fluids)", nullptr,
+      CullPolicy::never}},
 }};
 
 }  // namespace

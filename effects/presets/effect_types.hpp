@@ -33,7 +33,7 @@ struct EffectType {
   CullPolicy cull;  // what default_rules gives it: fixed sets and fireworks stay in sync
 };
 
-// particles, smoke, fire, snow, fireworks, cloth, jello: the order `plume effects` lists them in.
+// particles, smoke, fire, snow, fireworks, cloth, jello, fluid: the order `plume effects` lists them in.
 std::span<const NamedChoice<EffectType>> effect_types();
 
 // The type of this name, or null.

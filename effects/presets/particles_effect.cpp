@@ -104,7 +104,11 @@ ParticlesEffect parse_particles_effect(const JsonObject& o) {
     if (particles == nullptr) springs->fail("springs join given \"particles\", not a generated layout");
     for (const JsonNode& item : springs->elements()) effect.springs.push_back(parse_spring(item, *particles));
   }
-  if (const auto forces = o.find("forces")) effect.forces = parse_forces(*forces);
+  if (const auto forces = o.find("forces")) {
+    EffectForces own = parse_effect_forces(*forces);
+    effect.forces = std::move(own.fields);
+    effect.interactions = std::move(own.interactions);
+  }
   if (const auto planes = o.find("planes")) effect.planes = parse_planes(*planes);
   return effect;
 }
@@ -115,6 +119,7 @@ ParticleSystem build_system(const ParticlesEffect& effect, std::span<const Force
   ParticleModel model;
   model.forces.assign(shared_forces.begin(), shared_forces.end());
   model.forces.insert(model.forces.end(), effect.forces.begin(), effect.forces.end());
+  model.interactions = effect.interactions;
   model.planes.assign(shared_planes.begin(), shared_planes.end());
   model.planes.insert(model.planes.end(), effect.planes.begin(), effect.planes.end());
   model.springs = SpringSet(effect.springs, n);

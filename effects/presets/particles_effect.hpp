@@ -14,6 +14,7 @@
 
 #include "core/forces/damped_spring.hpp"
 #include "core/forces/force_field.hpp"
+#include "core/forces/interaction_force.hpp"
 #include "core/plane_collider.hpp"
 #include "core/vec3.hpp"
 #include "effects/scene/json_reader.hpp"
@@ -39,6 +40,7 @@ struct ParticlesEffect {
   // Springs join given particles by index; their rest lengths are resolved on reading.
   std::vector<DampedSpring> springs;
   std::vector<ForceField> forces;
+  std::vector<InteractionForce> interactions;  // separation, flocking: between its own particles
   std::vector<Plane> planes;
 };
 

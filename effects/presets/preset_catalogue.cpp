@@ -22,6 +22,7 @@ struct Values {
   }
   std::vector<ParameterValue> operator()(const ClothEffect& e) const { return values(cloth_parameters(), e.parameters); }
   std::vector<ParameterValue> operator()(const JelloEffect& e) const { return values(jello_parameters(), e.parameters); }
+  std::vector<ParameterValue> operator()(const FluidEffect&) const { return {}; }
 };
 
 }  // namespace

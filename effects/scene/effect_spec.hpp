@@ -16,6 +16,7 @@
 #include "effects/presets/cloth_effect.hpp"
 #include "effects/presets/emitter_effect.hpp"
 #include "effects/presets/fireworks_preset.hpp"
+#include "effects/presets/fluid_effect.hpp"
 #include "effects/presets/jello_effect.hpp"
 #include "effects/presets/particles_effect.hpp"
 #include "effects/scene/effect_placement.hpp"
@@ -35,7 +36,7 @@ struct FireworksEffect {
   FireworksParameters parameters;
 };
 
-using EffectKind = std::variant<ParticlesEffect, EmitterEffect, FireworksEffect, ClothEffect, JelloEffect>;
+using EffectKind = std::variant<ParticlesEffect, EmitterEffect, FireworksEffect, ClothEffect, JelloEffect, FluidEffect>;
 
 struct EffectSpec {
   std::string name;  // unique in its scene: letters, digits, '_', '-', '.'

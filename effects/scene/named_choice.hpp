@@ -3,7 +3,7 @@
 // layout. An unknown name fails with the nearest valid one suggested, or, when none is
 // near, the valid ones listed:
 //   /effects/0/type: unknown effect type "smok" (did you mean "smoke"?)
-//   /effects/0/type: unknown effect type "rain" (valid: particles, smoke, fire, snow, fireworks, cloth, jello)
+//   /effects/0/type: unknown effect type "rain" (valid: particles, smoke, fire, snow, fireworks, cloth, jello, fluid)
 #include <string>
 #include <string_view>
 #include <vector>

@@ -92,6 +92,43 @@ constexpr std::array<NamedChoice<ForceParser>, 7> kForceTypes = {{
     {"curl_noise", parse_curl_noise},
 }};
 
+// A radius 0 would make neighbours of nobody and divide by zero.
+InteractionForce parse_separation(const JsonObject& o) {
+  o.allow_only({"type", "radius", "stiffness"});
+  Separation f;
+  f.radius = o.get("radius", f.radius, &JsonNode::positive_real);
+  f.stiffness = o.get("stiffness", f.stiffness, &JsonNode::non_negative_real);
+  return f;
+}
+
+InteractionForce parse_flocking(const JsonObject& o) {
+  o.allow_only({"type", "radius", "separation", "alignment", "cohesion", "max_speed"});
+  Flocking f;
+  f.radius = o.get("radius", f.radius, &JsonNode::positive_real);
+  f.separation = o.get("separation", f.separation, &JsonNode::non_negative_real);
+  f.alignment = o.get("alignment", f.alignment, &JsonNode::non_negative_real);
+  f.cohesion = o.get("cohesion", f.cohesion, &JsonNode::non_negative_real);
+  f.max_speed = o.get("max_speed", f.max_speed, &JsonNode::positive_real);
+  return f;
+}
+
+using InteractionParser = InteractionForce (*)(const JsonObject&);
+
+constexpr std::array<NamedChoice<InteractionParser>, 2> kInteractionTypes = {{
+    {"separation", parse_separation},
+    {"flocking", parse_flocking},
+}};
+
+// The interaction parser for an item's type, or null when it names a field.
+InteractionParser interaction_parser(const JsonObject& o) {
+  const JsonNode type = o.at("type");
+  if (!type.value().is_string()) return nullptr;
+  for (const auto& c : kInteractionTypes) {
+    if (c.name == type.value().get<std::string>()) return c.value;
+  }
+  return nullptr;
+}
+
 ForceField parse_force(const JsonNode& node) {
   const JsonObject o = node.object();
   const ForceParser parse = choose(o.at("type"), "force type", kForceTypes);
@@ -113,7 +150,25 @@ Plane parse_plane(const JsonNode& node) {
 
 std::vector<ForceField> parse_forces(const JsonNode& array) {
   std::vector<ForceField> forces;
-  for (const JsonNode& item : array.elements()) forces.push_back(parse_force(item));
+  for (const JsonNode& item : array.elements()) {
+    if (interaction_parser(item.object())) {
+      item.fail("a force between particles acts within one effect: list it in that effect's \"forces\"");
+    }
+    forces.push_back(parse_force(item));
+  }
+  return forces;
+}
+
+EffectForces parse_effect_forces(const JsonNode& array) {
+  EffectForces forces;
+  for (const JsonNode& item : array.elements()) {
+    const JsonObject o = item.object();
+    if (const InteractionParser parse = interaction_parser(o)) {
+      forces.interactions.push_back(parse(o));
+    } else {
+      forces.fields.push_back(parse_force(item));
+    }
+  }
   return forces;
 }
 

@@ -35,6 +35,7 @@ plume_test_binary(plume_effects_tests
   scene/json_document_test.cpp
   scene/scene_test.cpp
   scene/scene_errors_test.cpp
+  scene/interaction_scene_errors_test.cpp
   world/particle_budget_test.cpp
   cli/cli_test.cpp
   presets/presets_test.cpp
