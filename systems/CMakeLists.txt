@@ -4,8 +4,10 @@ target_sources(plume_engine PRIVATE
   block_conjugate_gradient.cpp
   block_sparse_matrix.cpp
   cloth.cpp
+  fluid/sph_fluid.cpp
   jello.cpp
   mechanical_energy.cpp
+  interaction_step.cpp
   numerical_guard.cpp
   particle_system.cpp
   spring_implicit_euler.cpp
