@@ -13,6 +13,12 @@ add_executable(plume_bench
 target_link_libraries(plume_bench PRIVATE
   plume::engine_internals Plume::render plume::accuracy plume_game_loop_demo benchmark::benchmark
   OSMesa::OSMesa Boost::headers)
+# W1/odeint_rk4_omp: Odeint's OpenMP algebra, where the compiler has OpenMP.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  target_sources(plume_bench PRIVATE w1_odeint_omp_bench.cpp)
+  target_link_libraries(plume_bench PRIVATE OpenMP::OpenMP_CXX)
+endif()
 # W5 counts heap allocations with the test suite's counter, which wraps malloc.
 target_link_options(plume_bench PRIVATE "LINKER:--wrap=malloc")
 set_target_properties(plume_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
