@@ -21,6 +21,12 @@ class CountingSystem {
   void set_time(double t) { inner_->set_time(t); }
   void get_state(State& x) const { inner_->get_state(x); }
   void set_state(const State& x) { inner_->set_state(x); }
+  // The inner system's state in place, where it hands it out (an InPlaceSystem).
+  State& state()
+    requires InPlaceSystem<S>
+  {
+    return inner_->state();
+  }
   void derivative(State& dx) {
     ++evaluations_;
     inner_->derivative(dx);

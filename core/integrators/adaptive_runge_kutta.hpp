@@ -158,16 +158,25 @@ AdaptiveResult integrate_adaptive(const ButcherTableau& pair, S& sys, double t_e
       sys.derivative(first_slope);
       ++result.derivative_evaluations;
     }
+    // An InPlaceSystem takes the stages' trial states and the solution straight into its
+    // state, with no copy a stage (the same bits either way).
+    auto& y = [&]() -> typename S::State& {
+      if constexpr (InPlaceSystem<S>) {
+        return sys.state();
+      } else {
+        return x1;
+      }
+    }();
     for (std::size_t i = 1; i < stages; ++i) {
-      A::combine_n(x1, x0, h, std::span(pair.a[i]).first(i), k.first(i));
-      sys.set_state(x1);
+      A::combine_n(y, x0, h, std::span(pair.a[i]).first(i), k.first(i));
+      if constexpr (!InPlaceSystem<S>) sys.set_state(y);
       sys.set_time(t + pair.c[i] * h);
       sys.derivative(w.state(3 + i, sys));
     }
     result.derivative_evaluations += stages - 1;
-    A::combine_n(x1, x0, h, pair.b, k);
+    A::combine_n(y, x0, h, pair.b, k);
     A::combine_n(z1, x0, h, *pair.b_hat, k);
-    const double err = A::error_ratio(x1, z1, x0, atol, rtol);
+    const double err = A::error_ratio(y, z1, x0, atol, rtol);
     // err is NaN when the stages overflowed: reject and shrink as much as allowed.
     double factor = err == 0.0 ? o.max_factor
                                : std::isnan(err) ? o.min_factor
@@ -176,9 +185,9 @@ AdaptiveResult integrate_adaptive(const ButcherTableau& pair, S& sys, double t_e
     if (err <= 1.0) {
       ++result.accepted;
       t = last ? t_end : t + h;
-      sys.set_state(x1);
+      if constexpr (!InPlaceSystem<S>) sys.set_state(y);
       sys.set_time(t);
-      A::copy(x0, x1);
+      A::copy(x0, y);
       if (fsal) {
         A::copy(first_slope, last_slope);  // f(x1, t + h), the last stage
       }
@@ -186,7 +195,7 @@ AdaptiveResult integrate_adaptive(const ButcherTableau& pair, S& sys, double t_e
       if (just_rejected) factor = std::min(factor, 1.0);
       just_rejected = false;
       h = std::min(h * factor, o.max_step);
-      observe(t, x1);
+      observe(t, y);
       if (last) break;
     } else {
       ++result.rejected;

@@ -20,6 +20,9 @@ class ReferenceState {
   void set_time(double t) { t_ = t; }
   void get_state(State& x) const { x = x_; }
   void set_state(const State& x) { x_ = x; }
+  // The state in place (core/ode_system.hpp's InPlaceSystem): multi-stage solvers write
+  // their trial states straight into it instead of through a copy a stage.
+  State& state() { return x_; }
 
  protected:
   explicit ReferenceState(Eigen::Index dimension) : x_(State::Zero(dimension)) {}
