@@ -35,6 +35,14 @@ void print_peer_half(std::FILE* out, const StudyRun& r) {
   if (r.tolerance) std::fprintf(out, " (%zu steps, %zu rejected)", r.steps, r.rejected);
 }
 
+// Beside a tableau's fitted slope, the order its coefficients satisfy by the order
+// conditions, with the embedded weights' in parentheses: "conditions 5(4)".
+void print_order_conditions(std::FILE* out, const AccuracyMethod& method) {
+  if (method.kind != AccuracyMethod::Kind::tableau && method.kind != AccuracyMethod::Kind::adaptive) return;
+  std::fprintf(out, " conditions %d", method.tableau.order);
+  if (method.tableau.embedded()) std::fprintf(out, "(%d)", method.tableau.embedded_order);
+}
+
 }  // namespace
 
 void print_run_table(std::FILE* out, const StudyResult& result) {
@@ -56,10 +64,12 @@ void print_fitted_orders(std::FILE* out, const StudyPlan& plan, const StudyResul
       if (runs.empty()) continue;
       const std::string name(problem->name);
       if (const auto slope = fitted_order(runs)) {
-        std::fprintf(out, "order %s %s %.2f\n", name.c_str(), method.name.c_str(), *slope);
+        std::fprintf(out, "order %s %s %.2f", name.c_str(), method.name.c_str(), *slope);
       } else {
-        std::fprintf(out, "order %s %s n/a\n", name.c_str(), method.name.c_str());
+        std::fprintf(out, "order %s %s n/a", name.c_str(), method.name.c_str());
       }
+      print_order_conditions(out, method);
+      std::fprintf(out, "\n");
     }
   }
 }

@@ -35,14 +35,25 @@ std::vector<std::string> words_of(const std::string& line, char separator = ' ')
   return words;
 }
 
-// The fitted slope of each "order <problem> <method> <slope>" line, by "problem method".
+// The fitted slope of each "order <problem> <method> <slope> [conditions <p>[(<q>)]]" line,
+// by "problem method".
 std::map<std::string, std::string> orders_of(const std::string& out) {
   std::map<std::string, std::string> orders;
   for (const std::string& line : lines_of(out)) {
     const std::vector<std::string> w = words_of(line);
-    if (w.size() == 4 && w[0] == "order") orders[w[1] + " " + w[2]] = w[3];
+    if ((w.size() == 4 || w.size() == 6) && w[0] == "order") orders[w[1] + " " + w[2]] = w[3];
   }
   return orders;
+}
+
+// The order conditions' verdict on each tableau's order lines, by "problem method".
+std::map<std::string, std::string> conditions_of(const std::string& out) {
+  std::map<std::string, std::string> conditions;
+  for (const std::string& line : lines_of(out)) {
+    const std::vector<std::string> w = words_of(line);
+    if (w.size() == 6 && w[0] == "order" && w[4] == "conditions") conditions[w[1] + " " + w[2]] = w[5];
+  }
+  return conditions;
 }
 
 using AccuracyCli = testing_support::PlumeProgram;
@@ -141,6 +152,46 @@ TEST_F(AccuracyCli, RunsAUserTableauAndItsEmbeddedPair) {
   EXPECT_NEAR(std::stod(orders.at("circle heun3")), 3.0, 0.15);
   EXPECT_NEAR(std::stod(orders.at("projectile heun3")), 3.0, 0.15);
   EXPECT_EQ(orders.count("circle heun3_adaptive"), 1u);
+  // Beside the slopes, the order the coefficients satisfy: Heun's 3, its embedded row 2
+  // (b_hat . c^2 = 5/18, not 1/3).
+  const std::map<std::string, std::string> conditions = conditions_of(run.out);
+  EXPECT_EQ(conditions.at("circle heun3"), "3(2)");
+  EXPECT_EQ(conditions.at("circle heun3_adaptive"), "3(2)");
+}
+
+TEST_F(AccuracyCli, PrintsTheOrderConditionsOfEveryTableauBesideItsSlope) {
+  const ProgramRun run = plume("accuracy --problem circle --method rk4,heun,kutta3,rk38,dopri5,dopri54 --dt 0.02,0.01 "
+                               "--tol 1e-5,1e-7 --repeats 1");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::map<std::string, std::string> conditions = conditions_of(run.out);
+  EXPECT_EQ(conditions.at("circle heun"), "2");
+  EXPECT_EQ(conditions.at("circle kutta3"), "3");
+  EXPECT_EQ(conditions.at("circle rk38"), "4");
+  EXPECT_EQ(conditions.at("circle dopri5"), "5(4)");
+  EXPECT_EQ(conditions.at("circle dopri54"), "5(4)");
+  // Plume's own hand-written rk4 step is not a tableau in the study: nothing to print.
+  EXPECT_EQ(conditions.count("circle rk4"), 0u);
+}
+
+TEST_F(AccuracyCli, FindsTheOrderOfATableauFromAFile) {
+  const struct {
+    const char* name;
+    const char* json;
+    const char* conditions;
+  } cases[] = {
+      {"euler1", R"({"name": "euler1", "c": [0], "a": [[0]], "b": [1]})", "1"},
+      {"midpoint2", R"({"name": "midpoint2", "c": [0, 0.5], "a": [[0, 0], [0.5, 0]], "b": [0, 1]})", "2"},
+      {"classic4", R"({"name": "classic4", "c": [0, 0.5, 0.5, 1],
+        "a": [[0, 0, 0, 0], [0.5, 0, 0, 0], [0, 0.5, 0, 0], [0, 0, 1, 0]],
+        "b": [0.16666666666666666, 0.3333333333333333, 0.3333333333333333, 0.16666666666666666]})", "4"},
+  };
+  for (const auto& c : cases) {
+    write(std::string(c.name) + ".json", c.json);
+    const ProgramRun run = plume("accuracy --problem circle --method " + std::string(c.name) + " --tableau '" +
+                                 work(std::string(c.name) + ".json") + "' --dt 0.02,0.01 --repeats 1");
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(conditions_of(run.out).at(std::string("circle ") + c.name), c.conditions) << run.out;
+  }
 }
 
 TEST_F(AccuracyCli, RejectsAMalformedTableauWithItsPath) {
