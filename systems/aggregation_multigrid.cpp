@@ -219,18 +219,19 @@ void AggregationMultigrid::cycle(std::size_t k) {
     cycle(k + 1);
     next.z += next.z_first;
   }
-  // Prolongation and post-smoothing at once: with u = w + P z_c (read row by row),
-  // z = u + s D^-1 (r - A u).
+  // Prolongation, in place (each row reads only its own aggregate): u = w + s P z_c.
   const double* coarse = next.z.data();
-  const std::uint32_t* aggregate_of = level.aggregate_of.data();
-  const auto u = [&](std::uint32_t j) { return ConstVec3Map(w + 3 * j) + kCoarseScale * ConstVec3Map(coarse + 3 * aggregate_of[j]); };
+  parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      Vec3Map(w + 3 * i) += kCoarseScale * ConstVec3Map(coarse + 3 * std::size_t{level.aggregate_of[i]});
+    }
+  });
+  // Post-smoothing: z = u + s D^-1 (r - A u).
   double* z = level.z.data();
   parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      Eigen::Vector3d au = Eigen::Vector3d::Zero();
-      for (std::uint32_t b = a.row_start[i]; b < a.row_start[i + 1]; ++b) au.noalias() += a.blocks[b] * u(a.column[b]);
-      Vec3Map(z + 3 * i) = u(static_cast<std::uint32_t>(i)) +
-                           kSmoothing * (level.inverse_diagonal[i] * (ConstVec3Map(r + 3 * i) - au));
+      Vec3Map(z + 3 * i) = ConstVec3Map(w + 3 * i) +
+                           kSmoothing * (level.inverse_diagonal[i] * (ConstVec3Map(r + 3 * i) - a.row_times(i, w)));
     }
   });
 }
