@@ -158,21 +158,28 @@ void NeighbourGrid::prefix_offsets() {
   cell_start_[cells] = static_cast<std::uint32_t>(n_);
 }
 
-// Block b walks its particles in index order and takes the next slot of each one's cell.
+// Block b walks its particles in index order and takes the next slot of each one's cell;
+// then every slot gathers its particle's cell and position. Placing writes one column at
+// scattered slots, the gather reads four at scattered particles and writes in order: random
+// reads overlap where random writes would each own a cache line first.
 void NeighbourGrid::place(const PositionColumns& p) {
   const std::size_t cells = cell_count();
+  const std::uint32_t* cell = cell_of_.data();
   parallel_blocks(kSortBlocks, 1, [&](std::size_t first, std::size_t last) {
     for (std::size_t b = first; b < last; ++b) {
       std::uint32_t* next = histogram_.data() + b * cells;
-      const std::uint32_t* cell = cell_of_.data();
       for (std::size_t i = block_begin(b), e = block_begin(b + 1); i < e; ++i) {
-        const std::uint32_t s = next[cell[i]]++;
-        order_[s] = static_cast<std::uint32_t>(i);
-        slot_cell_[s] = cell[i];
-        sx_[s] = p.x[i];
-        sy_[s] = p.y[i];
-        sz_[s] = p.z[i];
+        order_[next[cell[i]]++] = static_cast<std::uint32_t>(i);
       }
+    }
+  });
+  parallel_blocks(n_, kStreamGrain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t s = b; s < e; ++s) {
+      const std::uint32_t i = order_[s];
+      slot_cell_[s] = cell[i];
+      sx_[s] = p.x[i];
+      sy_[s] = p.y[i];
+      sz_[s] = p.z[i];
     }
   });
 }
