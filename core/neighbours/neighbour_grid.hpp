@@ -16,7 +16,7 @@
 //             how many threads run them;
 //   offsets   one prefix sum over (cell, block): block b's particles of cell c start where
 //             block b-1's end, so within a cell particles stay in index order;
-//   place     each block writes its particles' indices and positions to their slots.
+//   place     each block writes its particles' indices to their slots; each slot then gathers.
 // Integers add exactly, so the sorted order is a pure function of the positions.
 //
 // The visit is a gather: each particle walks its 9 runs in a fixed order and accumulates into
