@@ -71,15 +71,28 @@ class PlumeProgram : public testing::Test {
   }
 
   // plume as an unprivileged user: as root, under setpriv as nobody, who owns the scratch
-  // folder, so that only the permissions a test sets decide what it may write.
+  // folder, so that only the permissions a test sets decide what it may write. The program
+  // runs from a copy in the scratch folder, so a checkout nobody may not read (under
+  // /root, say) does not decide the test either; scenes it reads go through scratch_copy().
   ProgramRun plume_unprivileged(const std::string& args) const {
     if (!running_as_root()) return plume(args);
+    const fs::path program = dir_ / "plume";
+    fs::copy_file(PLUME_EXECUTABLE, program, fs::copy_options::overwrite_existing);
     fs::path folder = dir_ / "work";
     for (fs::path f = folder; f != dir_.parent_path(); f = f.parent_path()) {
       if (chown(f.c_str(), kNobody, kNobody) != 0) ADD_FAILURE() << "cannot hand " << f << " to nobody";
     }
-    return plume(args, "setpriv --reuid=" + std::to_string(kNobody) + " --regid=" + std::to_string(kNobody) +
-                           " --clear-groups");
+    const std::string as_nobody =
+        "setpriv --reuid=" + std::to_string(kNobody) + " --regid=" + std::to_string(kNobody) + " --clear-groups";
+    return collect(std::system(command(args, as_nobody, program.string()).c_str()));
+  }
+
+  // A copy of `file` in the scratch folder, readable by every user.
+  std::string scratch_copy(const std::string& file) const {
+    const fs::path copy = dir_ / fs::path(file).filename();
+    fs::copy_file(file, copy, fs::copy_options::overwrite_existing);
+    fs::permissions(copy, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read, fs::perm_options::add);
+    return copy.string();
   }
 
   // Starts plume with `args` and returns at once with its process id, for finish(): as the
@@ -129,8 +142,9 @@ class PlumeProgram : public testing::Test {
   fs::path dir_;
 
  private:
-  std::string command(const std::string& args, const std::string& environment) const {
-    return environment + " '" + PLUME_EXECUTABLE + "' " + args + " >'" + (dir_ / "stdout").string() + "' 2>'" +
+  std::string command(const std::string& args, const std::string& environment,
+                      const std::string& program = PLUME_EXECUTABLE) const {
+    return environment + " '" + program + "' " + args + " >'" + (dir_ / "stdout").string() + "' 2>'" +
            (dir_ / "stderr").string() + "'";
   }
   ProgramRun collect(int raw) const {

@@ -40,8 +40,8 @@ class OutputFolders : public testing_support::PlumeProgram {
 
 TEST_F(OutputFolders, SimulateDumpIntoAReadOnlyFolder) {
   const std::string target = read_only_folder() + "/state.csv";
-  const ProgramRun run =
-      plume_unprivileged("simulate '" + scene_path("rain.json") + "' --steps 1000000000 --dump '" + target + "'");
+  const std::string scene = scratch_copy(scene_path("rain.json"));
+  const ProgramRun run = plume_unprivileged("simulate '" + scene + "' --steps 1000000000 --dump '" + target + "'");
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.err, "plume: cannot write \"" + target + "\": Permission denied\n");
   EXPECT_EQ(run.out, "");
