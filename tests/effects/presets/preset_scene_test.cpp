@@ -170,7 +170,7 @@ namespace {
 TEST(PresetScenes, RainSceneMatchesAParticleSystemBuiltByHand) {
   const Scene scene = load_scene(PLUME_SCENES_DIR "/rain.json");
   ParticleSystem by_hand(PoolDescription{10000, ColumnGroup{}},
-                         ParticleModel{{Gravity{{0.0f, -9.81f, 0.0f}}, Drag{0.1f}}, {}, {}, {Plane{}}, {}, {}});
+                         ParticleModel{{Gravity{{0.0f, -9.81f, 0.0f}}, Drag{0.1f}}, {}, {}, {Plane{}}, {}, {}, {}});
   spawn_rain_block(by_hand.pool(), 10000);
   World world(scene, {.threads = 2});
   for (int i = 0; i < 60; ++i) {
