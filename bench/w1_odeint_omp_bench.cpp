@@ -15,29 +15,10 @@
 #include <vector>
 
 #include "bench/bench_arena.hpp"
-#include "emitters/rain_block.hpp"
+#include "bench/w1_interleaved_rain.hpp"
 
 namespace plume::bench {
 namespace {
-
-constexpr double kStep = 1.0 / 240.0;
-constexpr float kGravity = -9.81f;
-constexpr float kDrag = 0.1f;
-constexpr float kRestitution = 0.5f;
-constexpr float kContactEpsilon = 1e-3f;
-
-std::vector<float> rain_state(std::size_t n) {
-  ParticlePool pool({n, {}});
-  spawn_rain_block(pool, n);
-  std::vector<float> state(6 * n);
-  const Attribute columns[6] = {Attribute::px, Attribute::py, Attribute::pz,
-                                Attribute::vx, Attribute::vy, Attribute::vz};
-  for (std::size_t c = 0; c < 6; ++c) {
-    const float* column = pool.column(columns[c]);
-    for (std::size_t i = 0; i < n; ++i) state[6 * i + c] = column[i];
-  }
-  return state;
-}
 
 // dx/dt = v, dv/dt = g - k v for unit masses, one OpenMP loop over the particles.
 struct RainOde {
@@ -45,14 +26,7 @@ struct RainOde {
     const auto n = static_cast<std::int64_t>(s.size() / 6);
 #pragma omp parallel for schedule(runtime)
     for (std::int64_t i = 0; i < n; ++i) {
-      const float* p = &s[static_cast<std::size_t>(6 * i)];
-      float* d = &ds[static_cast<std::size_t>(6 * i)];
-      d[0] = p[3];
-      d[1] = p[4];
-      d[2] = p[5];
-      d[3] = -kDrag * p[3];
-      d[4] = kGravity - kDrag * p[4];
-      d[5] = -kDrag * p[5];
+      rain_derivative(&s[static_cast<std::size_t>(6 * i)], &ds[static_cast<std::size_t>(6 * i)]);
     }
   }
 };
@@ -63,24 +37,20 @@ void w1_odeint_rk4_omp(benchmark::State& state) {
   const auto n = static_cast<std::int64_t>(state.range(0));
   omp_set_num_threads(arena().max_concurrency());
   omp_set_schedule(omp_sched_static, 0);
-  State s = rain_state(static_cast<std::size_t>(n));
+  State s = interleaved_rain_state(static_cast<std::size_t>(n));
   std::vector<float> y_before(static_cast<std::size_t>(n));
   odeint::runge_kutta4<State, float, State, double, odeint::openmp_range_algebra> stepper;
   double t = 0.0;
   const auto step = [&] {
 #pragma omp parallel for schedule(runtime)
     for (std::int64_t i = 0; i < n; ++i) y_before[static_cast<std::size_t>(i)] = s[static_cast<std::size_t>(6 * i + 1)];
-    stepper.do_step(RainOde{}, s, t, kStep);
-    t += kStep;
+    stepper.do_step(RainOde{}, s, t, kRainStep);
+    t += kRainStep;
     // The ground plane, as in W1/odeint_rk4.
 #pragma omp parallel for schedule(runtime)
     for (std::int64_t i = 0; i < n; ++i) {
-      float& py = s[static_cast<std::size_t>(6 * i + 1)];
-      float& vy = s[static_cast<std::size_t>(6 * i + 4)];
-      if (py < kContactEpsilon && vy < 0.0f) {
-        vy = y_before[static_cast<std::size_t>(i)] < kContactEpsilon ? 0.0f : -kRestitution * vy;
-        if (py < 0.0f) py = 0.0f;
-      }
+      rain_ground_contact(s[static_cast<std::size_t>(6 * i + 1)], s[static_cast<std::size_t>(6 * i + 4)],
+                          y_before[static_cast<std::size_t>(i)]);
     }
   };
   step();  // warm-up sizes the stepper's own states and starts the OpenMP threads

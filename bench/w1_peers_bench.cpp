@@ -16,42 +16,16 @@
 #include <cstddef>
 #include <vector>
 
-#include "emitters/rain_block.hpp"
+#include "bench/w1_interleaved_rain.hpp"
 
 namespace plume::bench {
 namespace {
 
-constexpr double kStep = 1.0 / 240.0;
-constexpr float kGravity = -9.81f;
-constexpr float kDrag = 0.1f;
-constexpr float kRestitution = 0.5f;
-constexpr float kContactEpsilon = 1e-3f;
-
-// The W1 block's initial state, particle by particle, as (x, y, z, vx, vy, vz).
-std::vector<float> rain_state(std::size_t n) {
-  ParticlePool pool({n, {}});
-  spawn_rain_block(pool, n);
-  std::vector<float> state(6 * n);
-  const Attribute columns[6] = {Attribute::px, Attribute::py, Attribute::pz,
-                                Attribute::vx, Attribute::vy, Attribute::vz};
-  for (std::size_t c = 0; c < 6; ++c) {
-    const float* column = pool.column(columns[c]);
-    for (std::size_t i = 0; i < n; ++i) state[6 * i + c] = column[i];
-  }
-  return state;
-}
-
-// The ground plane y = 0 after a step: a particle near or behind it and heading in bounces
-// with restitution 0.5 (or stops if it was already resting) and is put back on the plane.
-// `stride` floats separate one particle's y from the next; vy follows y by `to_vy` floats.
+// The ground plane after a step (rain_ground_contact), over particles whose y lie `stride`
+// floats apart, each vy `to_vy` floats after its y.
 void collide_with_ground(float* y, std::size_t n, std::size_t stride, std::size_t to_vy, const float* y_before) {
   for (std::size_t i = 0; i < n; ++i) {
-    float& py = y[i * stride];
-    float& vy = y[i * stride + to_vy];
-    if (py < kContactEpsilon && vy < 0.0f) {
-      vy = y_before[i] < kContactEpsilon ? 0.0f : -kRestitution * vy;
-      if (py < 0.0f) py = 0.0f;
-    }
+    rain_ground_contact(y[i * stride], y[i * stride + to_vy], y_before[i]);
   }
 }
 
@@ -59,30 +33,21 @@ void collide_with_ground(float* y, std::size_t n, std::size_t stride, std::size_
 struct RainOde {
   void operator()(const std::vector<float>& s, std::vector<float>& ds, double /*t*/) const {
     const std::size_t n = s.size() / 6;
-    for (std::size_t i = 0; i < n; ++i) {
-      const float* p = &s[6 * i];
-      float* d = &ds[6 * i];
-      d[0] = p[3];
-      d[1] = p[4];
-      d[2] = p[5];
-      d[3] = -kDrag * p[3];
-      d[4] = kGravity - kDrag * p[4];
-      d[5] = -kDrag * p[5];
-    }
+    for (std::size_t i = 0; i < n; ++i) rain_derivative(&s[6 * i], &ds[6 * i]);
   }
 };
 
 template <class Stepper>
 void w1_odeint(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  std::vector<float> s = rain_state(n);
+  std::vector<float> s = interleaved_rain_state(n);
   std::vector<float> y_before(n);
   Stepper stepper;
   double t = 0.0;
   const auto step = [&] {
     for (std::size_t i = 0; i < n; ++i) y_before[i] = s[6 * i + 1];
-    stepper.do_step(RainOde{}, s, t, kStep);
-    t += kStep;
+    stepper.do_step(RainOde{}, s, t, kRainStep);
+    t += kRainStep;
     collide_with_ground(s.data() + 1, n, 6, 3, y_before.data());
   };
   step();  // warm-up sizes the stepper's own states
@@ -119,8 +84,8 @@ struct TextbookSystem {
   void derivative(float* dst) {
     for (TextbookParticle& q : p) q.f[0] = q.f[1] = q.f[2] = 0.0f;  // clear forces
     for (TextbookParticle& q : p) {                                  // compute forces
-      q.f[1] += q.m * kGravity;
-      for (int k = 0; k < 3; ++k) q.f[k] += -kDrag * q.v[k];
+      q.f[1] += q.m * kRainGravity;
+      for (int k = 0; k < 3; ++k) q.f[k] += -kRainDrag * q.v[k];
     }
     for (const TextbookParticle& q : p) {  // gather: xdot = v, vdot = f/m
       for (int k = 0; k < 3; ++k) *dst++ = q.v[k];
@@ -131,12 +96,12 @@ struct TextbookSystem {
 
 void w1_textbook(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const std::vector<float> initial = rain_state(n);
+  const std::vector<float> initial = interleaved_rain_state(n);
   TextbookSystem system;
   system.p.resize(n, TextbookParticle{1.0f, {}, {}, {}});
   system.set_state(initial.data());
   std::vector<float> temp1(system.dims()), temp2(system.dims()), y_before(n);
-  const float h = static_cast<float>(kStep);
+  const float h = static_cast<float>(kRainStep);
   const auto euler_step = [&] {
     for (std::size_t i = 0; i < n; ++i) y_before[i] = system.p[i].x[1];
     system.derivative(temp1.data());
