@@ -61,7 +61,9 @@ void AggregationMultigrid::build(const BlockSparseMatrix& fine, std::vector<std:
     if (k + 1 == levels_.size()) {
       level.aggregate_of.clear();
       coarsest_.setZero(n, n);
-      coarsest_factor_ = Eigen::LLT<Eigen::MatrixXd>(n);
+      // Factors the identity once, so the factor's storage is sized and its state set
+      // before any step (Eigen's LLT(n) leaves its status unset).
+      coarsest_factor_.compute(Eigen::MatrixXd::Identity(n, n));
     }
   }
 }
