@@ -30,13 +30,20 @@ std::string choice_names(const Choices& choices) {
   return out;
 }
 
+// The value named `name`, or null when none is.
+template <class Choices>
+const auto* find_choice(std::string_view name, const Choices& choices) {
+  for (const auto& c : choices) {
+    if (c.name == name) return &c.value;
+  }
+  return static_cast<decltype(&choices.begin()->value)>(nullptr);
+}
+
 // The value whose name is the string at `node`; `what` names the set in the message.
 template <class Choices>
 const auto& choose(const JsonNode& node, std::string_view what, const Choices& choices) {
   const std::string name = node.string();
-  for (const auto& c : choices) {
-    if (c.name == name) return c.value;
-  }
+  if (const auto* value = find_choice(name, choices)) return *value;
   // dump() quotes and escapes the name, so even control characters keep the message one line.
   const std::string unknown = "unknown " + std::string(what) + " " + node.value().dump();
   std::vector<std::string_view> names;

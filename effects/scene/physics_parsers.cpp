@@ -123,10 +123,8 @@ constexpr std::array<NamedChoice<InteractionParser>, 2> kInteractionTypes = {{
 InteractionParser interaction_parser(const JsonObject& o) {
   const JsonNode type = o.at("type");
   if (!type.value().is_string()) return nullptr;
-  for (const auto& c : kInteractionTypes) {
-    if (c.name == type.value().get<std::string>()) return c.value;
-  }
-  return nullptr;
+  const InteractionParser* parser = find_choice(type.value().get<std::string>(), kInteractionTypes);
+  return parser != nullptr ? *parser : nullptr;
 }
 
 ForceField parse_force(const JsonNode& node) {

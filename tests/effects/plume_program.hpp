@@ -36,6 +36,18 @@ inline std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
+// Half a second of a campfire seen from close by: 15 frames at 30 fps, the clip the
+// end-to-end render tests draw.
+constexpr const char* kTinyCampfireScene = R"({
+  "fps": 30, "duration": 0.5, "seed": 3,
+  "camera": {"eye": [0, 1, 4], "target": [0, 0.8, 0], "fov": 50},
+  "effects": [{"type": "fire", "name": "campfire", "position": [0, 0.1, 0]}]
+})";
+
+// Shell set-up that limits the files the program writes to `blocks` x 512 bytes, with
+// SIGXFSZ ignored so that a write past the limit fails with EFBIG instead of killing it.
+inline std::string size_limit(int blocks) { return "trap '' XFSZ; ulimit -f " + std::to_string(blocks) + ";"; }
+
 // A path under the scenes folder that ships with Plume.
 inline std::string scene_path(const std::string& name) { return std::string(PLUME_SCENES_DIR) + "/" + name; }
 

@@ -32,11 +32,7 @@ using testing_support::ProgramRun;
 using testing_support::read_file;
 using testing_support::scene_path;
 
-constexpr const char* kScene = R"({
-  "fps": 30, "duration": 0.5, "seed": 3,
-  "camera": {"eye": [0, 1, 4], "target": [0, 0.8, 0], "fov": 50},
-  "effects": [{"type": "fire", "name": "campfire", "position": [0, 0.1, 0]}]
-})";
+constexpr const char* kScene = testing_support::kTinyCampfireScene;
 
 // Longer than any test waits: the stop always comes first.
 const std::string kEndless = " --size 128x128 --frames 5000";

@@ -274,7 +274,7 @@ TEST_F(CacheCli, AFrameThatCannotBeWrittenLeavesNoFileUnderItsName) {
   // is a header alone, frame 1 holds hundreds of sparks.
   const ProgramRun run = plume("simulate '" + kFireworks + "' --steps 480 --cache '" + work("cache") +
                                    "' --cache-format ply --cache-every 480",
-                               "trap '' XFSZ; ulimit -f 16;");
+                               testing_support::size_limit(16));
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.err.find("cache/show.0001.ply\": File too large"), std::string::npos) << run.err;
   std::vector<std::string> files;

@@ -22,12 +22,7 @@ using testing_support::lines_of;
 using testing_support::ProgramRun;
 using testing_support::read_file;
 
-// Half a second of a campfire seen from close by: 15 frames at 30 fps.
-constexpr const char* kTinyScene = R"({
-  "fps": 30, "duration": 0.5, "seed": 3,
-  "camera": {"eye": [0, 1, 4], "target": [0, 0.8, 0], "fov": 50},
-  "effects": [{"type": "fire", "name": "campfire", "position": [0, 0.1, 0]}]
-})";
+constexpr const char* kTinyScene = testing_support::kTinyCampfireScene;
 
 class RenderCli : public testing_support::PlumeProgram {
  protected:

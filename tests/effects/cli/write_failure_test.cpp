@@ -20,14 +20,9 @@ namespace fs = std::filesystem;
 using testing_support::ProgramRun;
 using testing_support::scene_path;
 
-constexpr const char* kScene = R"({
-  "fps": 30, "duration": 0.5, "seed": 3,
-  "camera": {"eye": [0, 1, 4], "target": [0, 0.8, 0], "fov": 50},
-  "effects": [{"type": "fire", "name": "campfire", "position": [0, 0.1, 0]}]
-})";
+constexpr const char* kScene = testing_support::kTinyCampfireScene;
 
-// Files of at most `blocks` x 512 bytes.
-std::string size_limit(int blocks) { return "trap '' XFSZ; ulimit -f " + std::to_string(blocks) + ";"; }
+using testing_support::size_limit;
 
 class WriteFailures : public testing_support::PlumeProgram {
  protected:
