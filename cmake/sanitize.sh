@@ -44,7 +44,11 @@ case "${1:-}" in
     ;;
 esac
 
+# -O1 -g1: a sanitizer report needs line tables only, and against -O2 -g this takes about
+# half the compile time on the template-heavy sources (OpenVDB's, Eigen's), which is most
+# of this stage; the tests themselves run a little slower.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -D$option=ON \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DPLUME_BUILD_BENCHMARKS=OFF -DPLUME_BUILD_EXAMPLES=OFF -DPLUME_BUILD_TESTS=ON "${extra_options[@]}" >/dev/null
 cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 600 "${ctest_selection[@]}"
