@@ -10,6 +10,7 @@ add_executable(plume
   check_command.cpp
   csv_dump.cpp
   effects_command.cpp
+  frame_range.cpp
   option_values.cpp
   particle_cache_writer.cpp
   render_arguments.cpp

@@ -39,7 +39,7 @@ void size_value(RenderOptions& o, std::string_view option, std::string_view text
 
 using Option = OptionSpec<RenderOptions>;
 
-constexpr std::array<Option, 11> kOptions = {{
+constexpr std::array<Option, 12> kOptions = {{
     {"--out", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.out = file_value(n, v); }},
     {"--frames", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.frames = frames_value(n, v); }},
     {"--duration", true,
@@ -58,6 +58,8 @@ constexpr std::array<Option, 11> kOptions = {{
      }},
     {"--force", false, [](RenderOptions& o, std::string_view, std::string_view) { o.force = true; }},
     {"--springs", false, [](RenderOptions& o, std::string_view, std::string_view) { o.spring_lines = true; }},
+    {"--frame-range", true,
+     [](RenderOptions& o, std::string_view n, std::string_view v) { o.frame_range = parse_frame_range(n, v); }},
 }};
 
 }  // namespace
@@ -70,6 +72,10 @@ std::optional<RenderOptions> parse_render_arguments(std::span<const std::string_
   });
   if (!read) return std::nullopt;
   if (options.frames && options.duration) throw UsageError("give --frames or --duration, not both");
+  // A contact sheet samples the whole clip; a range renders part of it.
+  if (options.frame_range && options.contact_sheet) {
+    throw UsageError("--contact-sheet covers the whole clip: give it without --frame-range");
+  }
   return options;
 }
 

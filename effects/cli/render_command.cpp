@@ -19,6 +19,7 @@
 #include <plume/world.hpp>
 
 #include "effects/cli/atomic_output_file.hpp"
+#include "effects/cli/frame_range.hpp"
 #include "effects/cli/render_progress.hpp"
 #include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/staging_folder.hpp"
@@ -109,22 +110,35 @@ struct Totals {
   std::size_t last_particles = 0;
 };
 
+// The frames of `range` that are drawn, first to last.
+std::uint64_t last_drawn(const FrameRange& range) { return range.first + (range.count() - 1) * range.step; }
+
 void print_summary(std::FILE* out, const RenderOptions& options, const FrameNames& names, std::uint64_t frames,
-                   double fps, const Totals& totals, double wall, int threads) {
-  const auto per_frame = [frames](double seconds) { return 1e3 * seconds / static_cast<double>(frames); };
+                   const FrameRange& range, double fps, const Totals& totals, double wall, int threads) {
+  const std::uint64_t drawn = range.count();
+  const auto per_frame = [drawn](double seconds) { return 1e3 * seconds / static_cast<double>(drawn); };
   std::fprintf(out, "scene      %s\n", options.scene ? options.scene->c_str() : "showcase (built in)");
-  std::fprintf(out, "frames     %llu of %dx%d at %.6g fps: %.6g s of scene time\n",
-               static_cast<unsigned long long>(frames), options.width, options.height, fps,
-               static_cast<double>(frames) / fps);
+  std::fprintf(out, "frames     %llu of %dx%d at %.6g fps: %.6g s of scene time",
+               static_cast<unsigned long long>(drawn), options.width, options.height, fps,
+               static_cast<double>(drawn) / fps);
+  if (options.frame_range) {
+    std::fprintf(out, ", frames %llu-%llu", static_cast<unsigned long long>(range.first),
+                 static_cast<unsigned long long>(range.last));
+    if (range.step > 1) std::fprintf(out, "x%llu", static_cast<unsigned long long>(range.step));
+    std::fprintf(out, " of %llu", static_cast<unsigned long long>(frames));
+  }
+  std::fprintf(out, "\n");
   std::fprintf(out, "particles  %zu in the last frame, %zu at most\n", totals.last_particles, totals.peak_particles);
-  std::fprintf(out, "simulate   %.2f ms per frame\n", per_frame(totals.simulate));
+  // Every frame up to the range's last is simulated, drawn or not.
+  std::fprintf(out, "simulate   %.2f ms per frame\n",
+               1e3 * totals.simulate / static_cast<double>(range.last + 1));
   std::fprintf(out, "render     %.2f ms per frame (draw and read back %.2f, video and hand-off %.2f)\n",
                per_frame(totals.draw + totals.write), per_frame(totals.draw), per_frame(totals.write));
   std::fprintf(out, "png        %.2f ms per frame, compressed and written beside the drawing\n",
                per_frame(totals.png));
   std::fprintf(out, "wall       %.2f s on %d threads\n", wall, threads);
-  std::fprintf(out, "output     %s", names(0).string().c_str());
-  if (frames > 1) std::fprintf(out, " ... %s", names(frames - 1).string().c_str());
+  std::fprintf(out, "output     %s", names(range.first).string().c_str());
+  if (drawn > 1) std::fprintf(out, " ... %s", names(last_drawn(range)).string().c_str());
   std::fprintf(out, "\n");
   if (options.video) std::fprintf(out, "video      %s\n", options.video->c_str());
   if (options.contact_sheet) std::fprintf(out, "contact    %s\n", options.contact_sheet->c_str());
@@ -138,10 +152,16 @@ void render(const RenderOptions& options, std::FILE* out) {
   const double fps = options.fps.value_or(scene.fps());
   const std::uint64_t frames = frame_count(options, scene, fps);
   const int threads = options.threads.value_or(scene.threads());
+  const FrameRange range = options.frame_range.value_or(FrameRange{.first = 0, .last = frames - 1});
+  if (range.last >= frames) {
+    throw UsageError("--frame-range: frame " + std::to_string(range.last) + " is beyond the clip, whose " +
+                     std::to_string(frames) + " frames are 0 to " + std::to_string(frames - 1));
+  }
 
   // Every output is checked before any work, so a refusal costs nothing and writes nothing.
+  // The names are those of the whole clip, so a farm's chunks make one sequence.
   const FrameNames names(options.out, frames);
-  for (std::uint64_t i = 0; i < frames; ++i) refuse_existing(names(i), options.force);
+  for (std::uint64_t i = range.first; i <= range.last; i += range.step) refuse_existing(names(i), options.force);
   if (options.video) refuse_existing(*options.video, options.force);
   if (options.contact_sheet) refuse_existing(*options.contact_sheet, options.force);
   if (options.video) AtomicOutputFile::remove_abandoned_temporaries(*options.video);
@@ -177,16 +197,20 @@ void render(const RenderOptions& options, std::FILE* out) {
   const int pipeline_threads = threads == 0 ? tbb::info::default_concurrency() : threads;
   FramePipeline pipeline(threads, kFramesInFlightPerThread * static_cast<std::size_t>(pipeline_threads));
 
-  RenderProgress progress(out, frames, isatty(fileno(out)) != 0);
+  RenderProgress progress(out, range.count(), isatty(fileno(out)) != 0);
   Totals totals;
   const auto start = Clock::now();
   std::size_t faults_seen = 0;
-  for (std::uint64_t i = 0; i < frames; ++i) {
+  std::uint64_t drawn = 0;
+  // Frames before the range are stepped exactly as in a whole render, only not drawn: the
+  // simulation does not depend on what is drawn, so each drawn frame has the same bytes.
+  for (std::uint64_t i = 0; i <= range.last; ++i) {
     stop_if_requested();
     auto t = Clock::now();
     world.advance(frame_dt);
     stop_on_fault(world, faults_seen);
     totals.simulate += seconds_since(t);
+    if (!range.contains(i)) continue;
     totals.last_particles = world.alive();
     totals.peak_particles = std::max(totals.peak_particles, totals.last_particles);
 
@@ -204,7 +228,7 @@ void render(const RenderOptions& options, std::FILE* out) {
       frame_file.commit();
     });
     totals.write += seconds_since(t);
-    progress.update(i + 1, seconds_since(start));
+    progress.update(++drawn, seconds_since(start));
   }
   pipeline.finish();
   totals.png = pipeline.job_seconds();
@@ -214,10 +238,10 @@ void render(const RenderOptions& options, std::FILE* out) {
   if (sheet) write_png(sheet_file->stream(), sheet->image(), *options.contact_sheet);
   // The last chance to stop: from here on the outputs appear.
   stop_if_requested();
-  for (std::uint64_t i = 0; i < frames; ++i) staging.publish(names.file_name(i));
+  for (std::uint64_t i = range.first; i <= range.last; i += range.step) staging.publish(names.file_name(i));
   if (video_file) video_file->commit();
   if (sheet_file) sheet_file->commit();
-  print_summary(out, options, names, frames, fps, totals, seconds_since(start), arena.max_concurrency());
+  print_summary(out, options, names, frames, range, fps, totals, seconds_since(start), arena.max_concurrency());
 }
 
 }  // namespace plume::cli

@@ -89,6 +89,38 @@ TEST_F(RenderCli, TheSameSceneAndSeedGiveTheSameFramesAtAnyThreadCount) {
   EXPECT_NE(read_file(work("a/frame_0005.png")), read_file(work("c/frame_0005.png")));
 }
 
+// A render farm splits a clip into frame ranges: each range's frames are those of the whole
+// render, byte for byte, under the same names, and nothing else is written.
+TEST_F(RenderCli, AFrameRangeWritesThoseFramesOfTheWholeRenderByteForByte) {
+  const std::string clip = " --size 64x36 --frames 12";
+  ASSERT_EQ(plume("render " + tiny() + " --out " + out("whole") + clip).status, 0);
+  const ProgramRun chunk = plume("render " + tiny() + " --out " + out("chunk") + clip + " --frame-range 4-7");
+  ASSERT_EQ(chunk.status, 0) << chunk.err;
+  const ProgramRun strided = plume("render " + tiny() + " --out " + out("strided") + clip + " --frame-range 1-11x5");
+  ASSERT_EQ(strided.status, 0) << strided.err;
+  ASSERT_EQ(plume("render " + tiny() + " --out " + out("one") + clip + " --frame-range 11").status, 0);
+
+  const std::vector<std::string> chunk_frames = {"frame_0004.png", "frame_0005.png", "frame_0006.png",
+                                                 "frame_0007.png"};
+  EXPECT_EQ(files_in("chunk"), chunk_frames);
+  const std::vector<std::string> strided_frames = {"frame_0001.png", "frame_0006.png", "frame_0011.png"};
+  EXPECT_EQ(files_in("strided"), strided_frames);
+  EXPECT_EQ(files_in("one"), std::vector<std::string>{"frame_0011.png"});
+  for (const std::string& frame : chunk_frames) {
+    EXPECT_EQ(read_file(work("chunk/" + frame)), read_file(work("whole/" + frame))) << frame;
+  }
+  for (const std::string& frame : strided_frames) {
+    EXPECT_EQ(read_file(work("strided/" + frame)), read_file(work("whole/" + frame))) << frame;
+  }
+  EXPECT_EQ(read_file(work("one/frame_0011.png")), read_file(work("whole/frame_0011.png")));
+  EXPECT_NE(chunk.out.find("frames     4 of 64x36 at 30 fps: 0.133333 s of scene time, frames 4-7 of 12"),
+            std::string::npos)
+      << chunk.out;
+  EXPECT_NE(strided.out.find("frames 1-11x5 of 12"), std::string::npos) << strided.out;
+  EXPECT_NE(chunk.out.find("chunk/frame_0004.png ... " + work("chunk/frame_0007.png")), std::string::npos)
+      << chunk.out;
+}
+
 TEST_F(RenderCli, ExistingFramesAreKeptUnlessForced) {
   ASSERT_EQ(plume("render " + tiny() + " --out " + out("clip") + " --size 32x18 --frames 3").status, 0);
   std::ofstream(work("clip/frame_0001.png")) << "keep me";
@@ -196,6 +228,15 @@ TEST_F(RenderCli, BadInputIsAClearErrorAndWritesNothing) {
       {tiny() + " --fps -2", "plume: --fps: expected a positive number"},
       {tiny() + " --frame 3", "unknown option \"--frame\" (did you mean \"--frames\"?)"},
       {tiny() + " " + tiny(), "render takes one scene file"},
+      {tiny() + " --frame-range 9-5", "plume: --frame-range: the last frame comes before the first, got \"9-5\""},
+      {tiny() + " --frame-range 2-8x0", "the stride S of A-BxS must be at least 1, got \"2-8x0\""},
+      {tiny() + " --frame-range 3-", "expected frames A-B, A-BxS or A (whole numbers, frame 0 first), got \"3-\""},
+      {tiny() + " --frame-range -4", "got \"-4\""},
+      {tiny() + " --frame-range 1-2x", "got \"1-2x\""},
+      {tiny() + " --frame-range 10-15",
+       "plume: --frame-range: frame 15 is beyond the clip, whose 15 frames are 0 to 14"},
+      {tiny() + " --frame-range 1-2 --contact-sheet " + out("sheet.png"),
+       "--contact-sheet covers the whole clip: give it without --frame-range"},
   };
   for (const Case& c : cases) {
     const ProgramRun run = plume("render " + c.args + " --out " + out("clip"));
