@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "effects/cli/clip_length.hpp"
 #include "effects/cli/report_format.hpp"
 #include "effects/presets/effect_builder.hpp"
 #include "effects/presets/effect_types.hpp"
@@ -40,6 +41,9 @@ void check(const CheckOptions& options, std::FILE* out) {
   std::fprintf(out, "steps      %llu of %.6g s (%.6g s), %s, seed %llu, %g fps\n",
                static_cast<unsigned long long>(scene.steps), scene.dt, static_cast<double>(scene.steps) * scene.dt,
                std::string(name(scene.integrator)).c_str(), static_cast<unsigned long long>(scene.seed), scene.fps);
+  // What `plume render` draws by default, for a render farm to split into frame ranges.
+  std::fprintf(out, "clip       %.0f frames at %g fps (plume render's default)\n",
+               clip_frames(static_cast<double>(scene.steps) * scene.dt, scene.fps), scene.fps);
   const Camera& c = scene.camera;
   std::fprintf(out, "camera     eye %s, target %s, up %s, fov %g\n", vec(to_vec3f(c.eye)).c_str(), vec(to_vec3f(c.target)).c_str(),
                vec(to_vec3f(c.up)).c_str(), c.fov_degrees);

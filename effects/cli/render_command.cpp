@@ -19,6 +19,7 @@
 #include <plume/world.hpp>
 
 #include "effects/cli/atomic_output_file.hpp"
+#include "effects/cli/clip_length.hpp"
 #include "effects/cli/frame_range.hpp"
 #include "effects/cli/render_progress.hpp"
 #include "effects/cli/simulation_fault.hpp"
@@ -42,16 +43,12 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// A frame that is a whole number of steps computes as a whisker more (12 s at 30 fps is
-// 360.00000000000006 frames); rounding that up would add a frame.
-constexpr double kFrameTolerance = 1e-9;
-
 // The frames to render; a length beyond kMaxRenderFrames is refused (UsageError) before
 // any work, and before the count is converted, since a double may exceed every integer.
 std::uint64_t frame_count(const RenderOptions& options, const Scene& scene, double fps) {
   if (options.frames) return *options.frames;
   const double seconds = options.duration ? *options.duration : static_cast<double>(scene.steps()) * scene.dt();
-  const double frames = std::ceil(seconds * fps - kFrameTolerance);
+  const double frames = clip_frames(seconds, fps);
   if (!(frames <= static_cast<double>(kMaxRenderFrames))) {
     char length[96];
     std::snprintf(length, sizeof length, "%.6g s at %.6g fps is %.6g frames", seconds, fps, frames);

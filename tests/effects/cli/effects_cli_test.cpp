@@ -52,6 +52,7 @@ TEST_F(PlumeCommands, CheckCommandValidatesAndDescribesWhatWouldBeSimulated) {
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find(": valid\n"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("steps      1920 of 0.00416667 s (8 s)"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("\nclip       480 frames at 60 fps (plume render's default)\n"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("show (fireworks) at [0, 0, 0], from 0 s to 6 s, blend additive"), std::string::npos)
       << run.out;
   EXPECT_NE(run.out.find("pool rockets"), std::string::npos) << run.out;
