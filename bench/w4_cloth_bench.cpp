@@ -1,6 +1,9 @@
 // W4 cloth: DESIGN's 64 x 64 cloth (bench/w4_cloth.hpp) at dt = 1/60 s, time per step for
-// each integrator, with the largest spring stretch at the end (and implicit Euler's mean
-// conjugate-gradient iterations a step). Only implicit Euler is stable at this step (see plume_w4_stability for
+// each integrator, with the largest spring stretch at the end (and the implicit methods' mean
+// conjugate-gradient iterations a step and their mechanical energy
+// after two seconds, 120 steps from the start, against the start's: the springs' damping and
+// the method's own drain it, so less lost is less numerical damping). Only the implicit
+// methods (implicit Euler, BDF2) are stable at this step (see plume_w4_stability for
 // each method's largest stable step); the explicit methods' state runs off to infinity
 // within a few steps, so whenever it is no longer finite the cloth is put back to its
 // starting state, untimed, and the benchmark times the arithmetic of steps on a sane state.
@@ -23,6 +26,16 @@ constexpr std::array<Attribute, 6> kState = {Attribute::px, Attribute::py, Attri
 // Every this many steps the state is checked, untimed.
 constexpr int kCheckEvery = 16;
 
+// E(2 s) - E(0) in joules, stepped untimed on a fresh cloth.
+double energy_change_in_two_seconds(std::uint32_t side, Integrator method) {
+  ParticleSystem cloth = w4_cloth(side);
+  const double start = mechanical_energy(cloth).total();
+  arena().execute([&] {
+    for (int i = 0; i < 120; ++i) cloth.step(method, kW4Step);
+  });
+  return mechanical_energy(cloth).total() - start;
+}
+
 void w4(benchmark::State& state, Integrator method) {
   const auto side = static_cast<std::uint32_t>(state.range(0));
   ParticleSystem cloth = w4_cloth(side);
@@ -31,6 +44,7 @@ void w4(benchmark::State& state, Integrator method) {
   for (Attribute a : kState) start.emplace_back(pool.column(a), pool.column(a) + pool.alive());
   const auto restart = [&] {
     for (std::size_t c = 0; c < kState.size(); ++c) std::copy(start[c].begin(), start[c].end(), pool.column(kState[c]));
+    cloth.spring_history().clear();  // BDF2's history is of the state just replaced
   };
   arena().execute([&] { cloth.step(method, kW4Step); });  // warm-up sizes the scratch
   restart();
@@ -52,7 +66,10 @@ void w4(benchmark::State& state, Integrator method) {
   state.counters["restarts"] = static_cast<double>(restarts);
   state.counters["stable"] = state_is_finite(pool) && max_spring_stretch(cloth) < 1.5 ? 1 : 0;
   state.counters["max_stretch"] = max_spring_stretch(cloth);
-  if (method == Integrator::implicit_euler) state.counters["cg_iterations"] = static_cast<double>(iterations) / steps;
+  if (method == Integrator::implicit_euler || method == Integrator::bdf2) {
+    state.counters["cg_iterations"] = static_cast<double>(iterations) / steps;
+    state.counters["energy_2s"] = energy_change_in_two_seconds(side, method);
+  }
 }
 
 void register_w4() {

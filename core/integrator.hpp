@@ -7,6 +7,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "core/integrators/bdf2.hpp"
 #include "core/integrators/explicit_euler.hpp"
 #include "core/integrators/implicit_euler.hpp"
 #include "core/integrators/midpoint.hpp"
@@ -16,18 +17,18 @@
 
 namespace plume {
 
-enum class Integrator { euler, midpoint, rk4, symplectic_euler, verlet, implicit_euler };
+enum class Integrator { euler, midpoint, rk4, symplectic_euler, verlet, implicit_euler, bdf2 };
 
 // The integrators that step every system, particle pools included.
 inline constexpr std::array<Integrator, 5> kIntegrators = {
     Integrator::euler, Integrator::midpoint, Integrator::rk4, Integrator::symplectic_euler,
     Integrator::verlet};
-// Every integrator Plume names: those above and implicit Euler, which step() takes for a
-// system whose state is an Eigen vector of doubles (EigenStateSystem), such as the
-// reference problems; ParticleSystem::step takes it for particle pools.
-inline constexpr std::array<Integrator, 6> kAllIntegrators = {
+// Every integrator Plume names: those above, implicit Euler and BDF2, which step() takes for
+// a system whose state is an Eigen vector of doubles (EigenStateSystem), such as the
+// reference problems; ParticleSystem::step takes them for particle pools.
+inline constexpr std::array<Integrator, 7> kAllIntegrators = {
     Integrator::euler, Integrator::midpoint, Integrator::rk4, Integrator::symplectic_euler,
-    Integrator::verlet, Integrator::implicit_euler};
+    Integrator::verlet, Integrator::implicit_euler, Integrator::bdf2};
 
 constexpr std::string_view name(Integrator m) {
   switch (m) {
@@ -37,6 +38,7 @@ constexpr std::string_view name(Integrator m) {
     case Integrator::symplectic_euler: return "symplectic_euler";
     case Integrator::verlet: return "verlet";
     case Integrator::implicit_euler: return "implicit_euler";
+    case Integrator::bdf2: return "bdf2";
   }
   return "?";
 }
@@ -64,7 +66,7 @@ constexpr bool needs_second_order(Integrator m) {
 }
 
 // Advances `sys` by h with the method M, chosen at compile time. The symplectic methods need
-// a second-order system and implicit Euler an Eigen-vector state; asked of any other, they
+// a second-order system and implicit Euler and BDF2 an Eigen-vector state; asked of any other, they
 // throw std::invalid_argument.
 template <Integrator M, OdeSystem S>
 void step(S& sys, double h, SolverWorkspace<typename S::State>& w) {
@@ -83,13 +85,16 @@ void step(S& sys, double h, SolverWorkspace<typename S::State>& w) {
       symplectic_euler_step(sys, h, w);
     }
   } else {
-    static_assert(M == Integrator::implicit_euler);
-    if constexpr (EigenStateSystem<S>) {
-      implicit_euler_step(sys, h, w);
-    } else {
+    static_assert(M == Integrator::implicit_euler || M == Integrator::bdf2);
+    if constexpr (!EigenStateSystem<S>) {
       throw std::invalid_argument(
-          "implicit_euler needs a system whose state is an Eigen vector of doubles (the reference problems "
-          "of plume accuracy); a ParticleSystem steps its pool with its own linearised implicit Euler");
+          std::string(name(M)) +
+          " needs a system whose state is an Eigen vector of doubles (the reference problems "
+          "of plume accuracy); a ParticleSystem steps its pool with its own linearised implicit method");
+    } else if constexpr (M == Integrator::bdf2) {
+      bdf2_step(sys, h, w);
+    } else {
+      implicit_euler_step(sys, h, w);
     }
   }
 }
@@ -106,6 +111,7 @@ void with_integrator(Integrator m, Fn&& fn) {
     case symplectic_euler: return fn(std::integral_constant<Integrator, symplectic_euler>{});
     case verlet: return fn(std::integral_constant<Integrator, verlet>{});
     case implicit_euler: return fn(std::integral_constant<Integrator, implicit_euler>{});
+    case bdf2: return fn(std::integral_constant<Integrator, bdf2>{});
   }
 }
 

@@ -114,7 +114,7 @@ std::string fault_cause(const ParticleModel& model, const ParticlePool& pool, In
     return format("the step %g s is within the explicit limit h < 2/lambda = %.3g s", h, limit) + " of the stiffest term, " +
            fastest.what + ": look for a force field without bound, or a start out of range";
   }
-  const std::string advice = method == Integrator::implicit_euler
+  const std::string advice = method == Integrator::implicit_euler || method == Integrator::bdf2
                                  ? "a smaller step"
                                  : "\"integrator\": \"implicit_euler\", or a step below " + format("%.3g s (more substeps)", limit);
   return format("the step %g s is beyond the explicit limit h < 2/lambda = %.3g s", h, limit) + " of " + fastest.what +

@@ -100,6 +100,7 @@ int ParticleSystem::last_solver_iterations() const noexcept { return implicit_ ?
 void ParticleSystem::restart(double t) noexcept {
   pool_.clear();
   deaths_.clear();
+  spring_history_.clear();
   time_ = t;
 }
 
@@ -169,11 +170,16 @@ void ParticleSystem::classify(const Run& run, Scratch& s) {
 template <class Executor>
 void ParticleSystem::integrate(Integrator method, double h, const Run& run, Scratch& s) {
   double* const seconds = sink(s.timings.integrate);
-  if (method == Integrator::implicit_euler && !model_.springs.empty()) {
+  const bool implicit = method == Integrator::implicit_euler || method == Integrator::bdf2;
+  if (implicit && !model_.springs.empty()) {
     // Springs are only stepped pool-wide, so here the run is the whole pool. The solver times
     // its own phases (assemble, solve, apply), all of them solver arithmetic.
     if (!implicit_) implicit_ = std::make_unique<SpringImplicitEuler>();
-    implicit_->step(model_, run.particles, run.inverse_mass, s.mass.data(), time_, h, seconds);
+    if (method == Integrator::bdf2) {
+      implicit_->step_bdf2(model_, run.particles, run.inverse_mass, s.mass.data(), time_, h, spring_history_, seconds);
+    } else {
+      implicit_->step(model_, run.particles, run.inverse_mass, s.mass.data(), time_, h, seconds);
+    }
     return;
   }
   const double forces_before = s.timings.forces;
@@ -187,7 +193,7 @@ void ParticleSystem::integrate(Integrator method, double h, const Run& run, Scra
     // The Euler methods skip writing dx/dt: their update reads it where the gather makes it.
     if (method == Integrator::euler || method == Integrator::symplectic_euler) {
       fused_particle_euler_step(ode, method == Integrator::symplectic_euler, h);
-    } else if (method != Integrator::implicit_euler) {
+    } else if (!implicit) {
       plume::step(method, ode, h, s.workspace);
     } else {
       particle_implicit_euler_step<Executor>(ode, run.inverse_mass, velocity_damping(model_.forces), h, s.workspace);

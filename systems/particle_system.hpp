@@ -15,6 +15,10 @@
 // diagonal case per chunk (particle_implicit_euler.hpp). Either way drag and wind are taken
 // implicitly and the other fields explicitly, and contacts are classified before the step
 // and resolved after it, as for the explicit methods.
+// Integrator::bdf2 is Choi and Ko's second-order backward difference on the same sparse
+// solve, for springs (spring_implicit_euler.hpp); its history, the state one step back, is
+// part of the system's state (spring_history()). Pools without springs, which spawn and
+// die, keep no history: bdf2 steps them with implicit Euler's diagonal case.
 // Chunk boundaries are fixed multiples of kChunk and nothing is reduced across particles,
 // so the result is bit-identical for any number of threads.
 //
@@ -45,6 +49,7 @@
 #include "core/particle_pool.hpp"
 #include "systems/particle_death.hpp"
 #include "systems/particle_model.hpp"
+#include "systems/spring_history.hpp"
 #include "systems/step_timings.hpp"
 
 namespace plume {
@@ -95,8 +100,12 @@ class ParticleSystem {
   [[nodiscard]] std::uint64_t particle_steps() const noexcept { return particle_steps_; }
   // The liquid's method when the model is a fluid (its densities, pressures, substeps), else null.
   [[nodiscard]] const SphFluid* fluid() const noexcept { return fluid_.get(); }
-  // Conjugate-gradient iterations of the last implicit Euler step on springs (0 before one).
+  // Conjugate-gradient iterations of the last implicit Euler or BDF2 step on springs (0 before one).
   [[nodiscard]] int last_solver_iterations() const noexcept;
+  // BDF2's history on springs: state like the pool's, for a checkpoint to save and restore
+  // with it (clear() it after setting the pool's state by other means).
+  [[nodiscard]] SpringHistory& spring_history() noexcept { return spring_history_; }
+  [[nodiscard]] const SpringHistory& spring_history() const noexcept { return spring_history_; }
 
  private:
   struct Scratch;
@@ -129,6 +138,7 @@ class ParticleSystem {
   std::unique_ptr<ChunkScratches> chunk_scratch_;  // one per worker thread
   std::unique_ptr<Scratch> pool_scratch_;          // the coupled path's, pool-wide
   std::unique_ptr<SpringImplicitEuler> implicit_;  // the coupled path's implicit solver, made on first use
+  SpringHistory spring_history_;                   // BDF2's state one step back, on springs
   std::unique_ptr<InteractionStep> interactions_;  // forces between neighbours, when the model has any
   std::unique_ptr<SphFluid> fluid_;                // the liquid's method, when the model is a fluid
   bool keep_deaths_ = false;

@@ -135,12 +135,25 @@ void SpringImplicitEuler::accumulate_forces(const ParticleModel& model, const Pa
 
 void SpringImplicitEuler::step(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass,
                                const float* mass, double t, double h, double* seconds) {
-  timed(seconds, [&] { assemble(model, state, inverse_mass, mass, t, h); });
+  timed(seconds, [&] { assemble(model, state, inverse_mass, mass, t, h, nullptr); });
   timed(seconds, [&] { solve(); });
-  timed(seconds, [&] { apply(state, h); });
+  timed(seconds, [&] { apply(state, h, false, nullptr); });
 }
 
-// The system (M - h df/dv - h^2 df/dx) dv = h (f0 + h df/dx v0) over the free particles,
+void SpringImplicitEuler::step_bdf2(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass,
+                                    const float* mass, double t, double h, SpringHistory& history, double* seconds) {
+  const bool bdf2 = history.holds(state.n, h);
+  timed(seconds, [&] { assemble(model, state, inverse_mass, mass, t, h, bdf2 ? &history : nullptr); });
+  timed(seconds, [&] { solve(); });
+  timed(seconds, [&] {
+    history.resize(state.n);
+    apply(state, h, bdf2, &history);
+    history.step = h;
+  });
+}
+
+// The system (M - h df/dv - h^2 df/dx) dv = h (f0 + h df/dx v0) over the free particles
+// (BDF2's, with b = 2h/3 for h and its history terms, when `bdf2` is given),
 // one particle's three rows per task: each row gathers its own springs, so no two tasks
 // write the same value. As df_a/dx_b = -df_a/dx_a, each spring adds its coupling
 // C = h df_a/dv_a + h^2 df_a/dx_a to the block of a free neighbour b and takes it off the
@@ -148,7 +161,7 @@ void SpringImplicitEuler::step(const ParticleModel& model, const ParticleSpan& s
 // h^2 df_a/dx_a (v_a - v_b) to the right-hand side. The inverse diagonal blocks are the
 // preconditioner.
 void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass,
-                                   const float* mass, double t, double h) {
+                                   const float* mass, double t, double h, const SpringHistory* bdf2) {
   const std::size_t n = state.n;
   const SpringSet& springs = model.springs;
   bool repin = pinned_.size() != n;
@@ -157,25 +170,47 @@ void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpa
 
   accumulate_forces(model, state, mass, t);
   const double drag = velocity_damping(model.forces);  // df/dv = -drag I from the fields
+  // BDF2's (x_n - x_{n-1})/3 and (v_n - v_{n-1})/3 of particle i.
+  const auto moved = [&](std::size_t i) -> Vec3 {
+    return Vec3(double(state.x[i]) - bdf2->x[i], double(state.y[i]) - bdf2->y[i], double(state.z[i]) - bdf2->z[i]) /
+           3.0;
+  };
+  const auto sped = [&](std::size_t i) -> Vec3 {
+    return Vec3(double(state.vx[i]) - bdf2->vx[i], double(state.vy[i]) - bdf2->vy[i],
+                double(state.vz[i]) - bdf2->vz[i]) /
+           3.0;
+  };
+  const double b = bdf2 ? 2.0 * h / 3.0 : h;
 
   parallel_blocks(particle_of_.size(), kAssemblyGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
       const std::uint32_t i = particle_of_[f];
-      for (std::uint32_t b = system_.row_start[f]; b < system_.row_start[f + 1]; ++b) system_.blocks[b].setZero();
-      Mat3 diagonal = (mass[i] + h * drag) * Mat3::Identity();
-      Vec3 rhs = h * Vec3(f_[0][i], f_[1][i], f_[2][i]);
+      for (std::uint32_t k = system_.row_start[f]; k < system_.row_start[f + 1]; ++k) system_.blocks[k].setZero();
+      Mat3 diagonal = (mass[i] + b * drag) * Mat3::Identity();
+      Vec3 rhs = b * Vec3(f_[0][i], f_[1][i], f_[2][i]);
       const Vec3 xi = at(state, i), vi = velocity_at(state, i);
+      Vec3 moved_i = Vec3::Zero();
+      if (bdf2) {
+        const Vec3 sped_i = sped(i);
+        rhs += mass[i] * sped_i;
+        dv_.segment<3>(static_cast<Eigen::Index>(3 * f)) = 3.0 * sped_i;  // the warm start v_n - v_{n-1}
+        moved_i = moved(i);
+      }
       const auto codes = springs.incidences(i);
       for (std::size_t k = 0; k < codes.size(); ++k) {
         const DampedSpring& s = springs.springs()[codes[k] / 2];
         const std::uint32_t j = (codes[k] & 1u) ? s.a : s.b;
         const SpringJacobian jac = spring_jacobian(s, xi - at(state, j));
-        const Mat3 coupling = h * jac.dv + h * h * jac.dx;
+        const Mat3 coupling = b * jac.dv + b * b * jac.dx;
         diagonal -= coupling;
         if (const std::int32_t block = block_of_incidence_[incidence_start_[i] + k]; block >= 0) {
           system_.blocks[static_cast<std::size_t>(block)] += coupling;
         }
-        rhs += h * h * (jac.dx * (vi - velocity_at(state, j)));
+        if (bdf2) {
+          rhs += b * (jac.dx * (b * (vi - velocity_at(state, j)) + moved_i - moved(j)));
+        } else {
+          rhs += h * h * (jac.dx * (vi - velocity_at(state, j)));
+        }
       }
       system_.blocks[system_.diagonal[f]] += diagonal;
       rhs_.segment<3>(static_cast<Eigen::Index>(3 * f)) = rhs;
@@ -198,19 +233,30 @@ void SpringImplicitEuler::solve() {
   residual_ = solved.relative_residual;
 }
 
-// v1 = v0 + dv (pinned particles keep theirs), then x1 = x0 + h v1.
-void SpringImplicitEuler::apply(const ParticleSpan& state, double h) const {
+// v1 = v0 + dv (pinned particles keep theirs), then x1 = x0 + h v1, or BDF2's
+// x1 = x0 + (x0 - x_{-1})/3 + (2h/3) v1 for free particles. `record` takes (x0, v0).
+void SpringImplicitEuler::apply(const ParticleSpan& state, double h, bool bdf2, SpringHistory* record) const {
+  const float hf = static_cast<float>(h);
+  const float bf = static_cast<float>(2.0 * h / 3.0);
+  float* const x[3] = {state.x, state.y, state.z};
+  float* const v[3] = {state.vx, state.vy, state.vz};
+  float* const past_x[3] = {record ? record->x.data() : nullptr, record ? record->y.data() : nullptr,
+                            record ? record->z.data() : nullptr};
+  float* const past_v[3] = {record ? record->vx.data() : nullptr, record ? record->vy.data() : nullptr,
+                            record ? record->vz.data() : nullptr};
   parallel_blocks(state.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
-      if (const std::int32_t f = unknown_of_[i]; f >= 0) {
-        state.vx[i] += static_cast<float>(dv_[3 * f]);
-        state.vy[i] += static_cast<float>(dv_[3 * f + 1]);
-        state.vz[i] += static_cast<float>(dv_[3 * f + 2]);
+      const std::int32_t f = unknown_of_[i];
+      for (int c = 0; c < 3; ++c) {
+        const float x0 = x[c][i], v0 = v[c][i];
+        const float v1 = f >= 0 ? v0 + static_cast<float>(dv_[3 * f + c]) : v0;
+        v[c][i] = v1;
+        x[c][i] = bdf2 && f >= 0 ? x0 + (x0 - past_x[c][i]) / 3.0f + bf * v1 : x0 + hf * v1;
+        if (record) {
+          past_x[c][i] = x0;
+          past_v[c][i] = v0;
+        }
       }
-      const float hf = static_cast<float>(h);
-      state.x[i] += hf * state.vx[i];
-      state.y[i] += hf * state.vy[i];
-      state.z[i] += hf * state.vz[i];
     }
   });
 }

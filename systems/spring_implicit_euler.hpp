@@ -26,6 +26,26 @@
 // A step reads as its three phases: assemble (the pattern when the pinning changed, the
 // forces, then the block rows of the system and its right-hand side), solve (the block
 // conjugate gradient for dv) and apply (v += dv, then x += h v).
+//
+// step_bdf2() takes Choi and Ko's second-order backward difference (BDF2, "Stable but
+// Responsive Cloth", SIGGRAPH 2002) on the same machinery. At a fixed step h, with
+// b = 2h/3 and the state one step back (x_{n-1}, v_{n-1}) from the mesh's SpringHistory,
+//
+//     x_{n+1} = x_n + (x_n - x_{n-1})/3 + b v_{n+1},
+//     v_{n+1} = v_n + (v_n - v_{n-1})/3 + b M^-1 f(x_{n+1}, v_{n+1}).
+//
+// Linearising f about (x_n, v_n), f ~ f0 + df/dx (x_{n+1} - x_n) + df/dv dv, gives for
+// dv = v_{n+1} - v_n the same matrix as implicit Euler's with b in place of h:
+//
+//     (M - b df/dv - b^2 df/dx) dv = M (v_n - v_{n-1})/3 + b f0
+//                                    + b df/dx ((x_n - x_{n-1})/3 + b v_n),
+//
+// so the pattern, the multigrid and the conjugate gradient are shared, and each spring's
+// rows gather one more term. The solve is warm-started from the last velocity change
+// v_n - v_{n-1}, read from the history, so a system restored with its history continues
+// bit-identically. Without a history that holds (the first step, a new h), the step is
+// implicit Euler's; either way it leaves the history one step back from the new state.
+// Pinned particles move as under implicit Euler, x += h v.
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -38,6 +58,7 @@
 #include "systems/block_conjugate_gradient.hpp"
 #include "systems/block_sparse_matrix.hpp"
 #include "systems/particle_model.hpp"
+#include "systems/spring_history.hpp"
 
 namespace plume {
 
@@ -48,17 +69,22 @@ class SpringImplicitEuler {
   // seconds it took to *seconds (systems/phase_timer.hpp); without, no clock is read.
   void step(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass, const float* mass,
             double t, double h, double* seconds = nullptr);
+  // Advances `state` by h with BDF2 (implicit Euler while `history` does not hold), and
+  // leaves in `history` the state it started from.
+  void step_bdf2(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass, const float* mass,
+                 double t, double h, SpringHistory& history, double* seconds = nullptr);
 
   // Conjugate-gradient iterations and relative residual of the last step's solve.
   [[nodiscard]] int last_iterations() const noexcept { return iterations_; }
   [[nodiscard]] double last_residual() const noexcept { return residual_; }
 
  private:
-  // The phases of step(), in order.
+  // The phases of step() and step_bdf2(), in order; `bdf2` is the history a BDF2 step
+  // reads, null for an implicit Euler step, and apply() records the step in `record`.
   void assemble(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass, const float* mass,
-                double t, double h);
+                double t, double h, const SpringHistory* bdf2);
   void solve();
-  void apply(const ParticleSpan& state, double h) const;
+  void apply(const ParticleSpan& state, double h, bool bdf2, SpringHistory* record) const;
 
   // Parts of assemble().
   void build_pattern(const SpringSet& springs, const float* inverse_mass, std::size_t n);

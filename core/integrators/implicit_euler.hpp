@@ -146,14 +146,15 @@ void factorise_newton_matrix(S& sys, double h, const Eigen::VectorXd& x, const E
 // converge (h too large for the nonlinearity) or the Newton matrix is singular; the system
 // is then left at its start. Workspace states: 0 x0, 1 the iterate, 2 its derivative,
 // 3 the residual, 4 the update, 5-6 difference-Jacobian scratch.
+// This overload keeps its matrices in `s`, for a method built on the step (bdf2.hpp).
 template <EigenStateSystem S>
-void implicit_euler_step(S& sys, double h, SolverWorkspace<Eigen::VectorXd>& w, const ImplicitEulerOptions& o = {}) {
+void implicit_euler_step(S& sys, double h, SolverWorkspace<Eigen::VectorXd>& w, ImplicitEulerScratch& s,
+                         const ImplicitEulerOptions& o = {}) {
   Eigen::VectorXd& x0 = w.state(0, sys);
   Eigen::VectorXd& x = w.state(1, sys);
   Eigen::VectorXd& f = w.state(2, sys);
   Eigen::VectorXd& residual = w.state(3, sys);
   Eigen::VectorXd& update = w.state(4, sys);
-  ImplicitEulerScratch& s = w.template solver_scratch<ImplicitEulerScratch>();
   const double t = sys.time();
   sys.get_state(x0);
   x = x0;
@@ -192,6 +193,11 @@ void implicit_euler_step(S& sys, double h, SolverWorkspace<Eigen::VectorXd>& w, 
     previous = size;
   }
   sys.set_state(x);
+}
+
+template <EigenStateSystem S>
+void implicit_euler_step(S& sys, double h, SolverWorkspace<Eigen::VectorXd>& w, const ImplicitEulerOptions& o = {}) {
+  implicit_euler_step(sys, h, w, w.template solver_scratch<ImplicitEulerScratch>(), o);
 }
 
 }  // namespace plume

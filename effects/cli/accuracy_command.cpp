@@ -147,6 +147,7 @@ void accuracy(const AccuracyOptions& options, std::FILE* out) {
   print_fitted_orders(out, plan, result);
   std::fprintf(out, "\n");
   print_peer_lines(out, plan, result);
+  print_energy_lines(out, plan, result);
   print_skipped(out, result);
 
   if (csv) {

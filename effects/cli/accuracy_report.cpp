@@ -96,6 +96,17 @@ void print_peer_lines(std::FILE* out, const StudyPlan& plan, const StudyResult& 
   }
 }
 
+void print_energy_lines(std::FILE* out, const StudyPlan& plan, const StudyResult& result) {
+  for (const AccuracyMethod& method : plan.methods) {
+    if (!method.implicit()) continue;
+    for (const StudyRun& r : result.runs) {
+      if (r.method != method.name || !r.energy_kept) continue;
+      std::fprintf(out, "energy %-13s %-14s dt %-8.5g kept %.6f\n", r.problem.c_str(), r.method.c_str(), r.dt,
+                   *r.energy_kept);
+    }
+  }
+}
+
 void print_skipped(std::FILE* out, const StudyResult& result) {
   for (const StudySkip& s : result.skipped) {
     std::fprintf(out, "skipped %s %s: %s\n", s.problem.c_str(), s.method.c_str(), s.reason.c_str());

@@ -16,6 +16,9 @@ void print_fitted_orders(std::FILE* out, const StudyPlan& plan, const StudyResul
 // One line per Odeint run whose Plume counterpart ran on the same problem and step or
 // tolerance; nothing when the study has no such pair.
 void print_peer_lines(std::FILE* out, const StudyPlan& plan, const StudyResult& result);
+// For the implicit methods (implicit_euler, bdf2), on each problem with an energy, one line
+// per step: "energy <problem> <method> dt <dt> kept <E/E_exact>", the numerical damping.
+void print_energy_lines(std::FILE* out, const StudyPlan& plan, const StudyResult& result);
 void print_skipped(std::FILE* out, const StudyResult& result);
 std::string study_csv(const StudyResult& result);
 

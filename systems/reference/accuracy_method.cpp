@@ -53,6 +53,7 @@ std::span<const AccuracyMethod> accuracy_methods() {
         integrator_method(Integrator::symplectic_euler),
         integrator_method(Integrator::verlet),
         integrator_method(Integrator::implicit_euler),
+        integrator_method(Integrator::bdf2),
         adaptive_method(tableaux::bogacki_shampine32()),
         adaptive_method(tableaux::dormand_prince54()),
         odeint_method("odeint_rk4", AccuracyMethod::Kind::odeint_rk4, "rk4"),

@@ -29,6 +29,10 @@ struct AccuracyMethod {
 
   // Steps to a tolerance (a run per --tol) rather than at a fixed step (a run per --dt).
   [[nodiscard]] bool adaptive() const noexcept { return kind == Kind::adaptive || kind == Kind::odeint_dopri5; }
+  // Implicit Euler and BDF2: the methods whose numerical damping `plume accuracy` reports.
+  [[nodiscard]] bool implicit() const noexcept {
+    return kind == Kind::integrator && (integrator == Integrator::implicit_euler || integrator == Integrator::bdf2);
+  }
   [[nodiscard]] bool needs_second_order() const noexcept {
     return kind == Kind::integrator && plume::needs_second_order(integrator);
   }
@@ -41,7 +45,7 @@ AccuracyMethod adaptive_method(const ButcherTableau& pair);
 
 // Every built-in method: euler, midpoint, heun, ralston, kutta3, rk4, rk38, dopri5 (the
 // Dormand-Prince 5th-order solution at fixed steps), symplectic_euler, verlet,
-// implicit_euler, bs32 and dopri54 (adaptive), odeint_rk4, odeint_dopri5.
+// implicit_euler, bdf2, bs32 and dopri54 (adaptive), odeint_rk4, odeint_dopri5.
 std::span<const AccuracyMethod> accuracy_methods();
 const AccuracyMethod* find_accuracy_method(std::string_view name);
 

@@ -51,6 +51,7 @@ StudyRun record(const ReferenceProblem& problem, const AccuracyMethod& method, c
   run.seconds = seconds;
   run.stable = std::isfinite(outcome.error) && outcome.error <= kBlowUpError;
   run.round_off = outcome.error < kRoundOffError * std::max(1.0, outcome.solution_size);
+  run.energy_kept = outcome.energy_kept;
   return run;
 }
 

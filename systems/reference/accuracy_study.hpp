@@ -43,6 +43,7 @@ struct StudyRun {
   double seconds = 0.0;  // one run, median of the repeats
   bool stable = false;   // error finite and at most kBlowUpError
   bool round_off = false;
+  std::optional<double> energy_kept;  // RunOutcome's
 };
 
 // A method the study left out on a problem it cannot integrate.

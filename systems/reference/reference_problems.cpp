@@ -148,6 +148,13 @@ RunOutcome run_problem(Problem problem, const AccuracyMethod& method, const RunS
   const State exact = problem.exact(problem.time());
   out.solution_size = exact.template lpNorm<Eigen::Infinity>();
   if (finished && x.allFinite()) out.error = (x - exact).template lpNorm<Eigen::Infinity>();
+  if constexpr (requires { problem.energy(); }) {
+    const double energy = problem.energy();
+    problem.set_state(exact);
+    if (const double exact_energy = problem.energy(); exact_energy > 0.0 && finished) {
+      out.energy_kept = energy / exact_energy;
+    }
+  }
   return out;
 }
 

@@ -4,6 +4,7 @@
 // what `plume accuracy` iterates over.
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -25,6 +26,9 @@ struct RunOutcome {
   // up (implicit Euler's Newton iteration diverged, an adaptive step underflowed).
   double error = std::numeric_limits<double>::infinity();
   double solution_size = 0.0;  // max_i |exact_i|: the scale of the error's round-off floor
+  // On a problem with a positive energy (circle, damped_spring): the energy at the end over
+  // the exact solution's, the share a method's numerical damping leaves; else empty.
+  std::optional<double> energy_kept;
 };
 
 struct ReferenceProblem {

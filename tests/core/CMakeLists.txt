@@ -19,6 +19,7 @@ plume_test_binary(plume_core_tests
   explicit_runge_kutta_test.cpp
   adaptive_runge_kutta_test.cpp
   implicit_euler_test.cpp
+  bdf2_test.cpp
   neighbour_grid_test.cpp
   allocation_counter.cpp)
 # The reference problems the solvers are measured on are the accuracy study's.

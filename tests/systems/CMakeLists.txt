@@ -7,6 +7,7 @@ plume_test_binary(plume_systems_tests
   life_cycle_test.cpp
   spring_mesh_generators_test.cpp
   spring_implicit_euler_test.cpp
+  spring_bdf2_test.cpp
   spring_stability_test.cpp
   block_conjugate_gradient_test.cpp
   stability_search_test.cpp

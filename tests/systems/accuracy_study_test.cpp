@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -55,12 +56,42 @@ TEST(AccuracyStudy, MethodsHaveUniqueNamesAndPeers) {
       EXPECT_NE(find_accuracy_method(m.peer_of), nullptr) << m.name;
     }
   }
-  EXPECT_EQ(names.size(), 15u);
+  EXPECT_EQ(names.size(), 16u);
   EXPECT_EQ(find_accuracy_method("odeint_rk4")->peer_of, "rk4");
   EXPECT_EQ(find_accuracy_method("odeint_dopri5")->peer_of, "dopri54");
   EXPECT_TRUE(find_accuracy_method("dopri54")->adaptive());
   EXPECT_FALSE(find_accuracy_method("dopri5")->adaptive());
   EXPECT_TRUE(find_accuracy_method("verlet")->needs_second_order());
+}
+
+TEST(AccuracyStudy, ReportsTheEnergyTheImplicitMethodsKeep) {
+  // On the circle implicit Euler multiplies |x|^2 by exactly 1 / (1 + h^2) a step; BDF2 keeps
+  // far more at the same step: it loses ~h^4/2 a step, and 1 / (1 + h^2) once, in the
+  // implicit Euler step that starts it. The decay has no energy to report.
+  StudyPlan plan;
+  plan.problems = {find_reference_problem("circle"), find_reference_problem("decay")};
+  for (const char* name : {"implicit_euler", "bdf2"}) plan.methods.push_back(*find_accuracy_method(name));
+  EXPECT_TRUE(plan.methods[0].implicit() && plan.methods[1].implicit());
+  EXPECT_FALSE(find_accuracy_method("rk4")->implicit());
+  plan.steps = {0.1, 0.05};
+  plan.repeats = 1;
+  const StudyResult result = run_study(plan);
+  for (const StudyRun& euler : result.runs) {
+    if (euler.method != "implicit_euler") continue;
+    if (euler.problem == "decay") {
+      EXPECT_FALSE(euler.energy_kept.has_value());
+      continue;
+    }
+    ASSERT_TRUE(euler.energy_kept.has_value());
+    EXPECT_NEAR(*euler.energy_kept, std::pow(1.0 + euler.dt * euler.dt, -static_cast<double>(euler.steps)), 1e-9);
+    const auto bdf2 = std::find_if(result.runs.begin(), result.runs.end(), [&](const StudyRun& r) {
+      return r.method == "bdf2" && r.problem == euler.problem && r.dt == euler.dt;
+    });
+    ASSERT_NE(bdf2, result.runs.end());
+    ASSERT_TRUE(bdf2->energy_kept.has_value());
+    EXPECT_GT(*bdf2->energy_kept, 0.975) << "dt " << euler.dt;
+    EXPECT_LT(*euler.energy_kept, 0.8) << "dt " << euler.dt;
+  }
 }
 
 TEST(AccuracyStudy, MeasuresOrdersMarksBlowUpsAndSkipsWhatCannotRun) {

@@ -89,5 +89,13 @@ TEST(Determinism, SpringNetUnderImplicitEulerIsThreadCountInvariant) {
   }
 }
 
+// BDF2 reads its history (the state one step back) on the same parallel rows.
+TEST(Determinism, SpringNetUnderBdf2IsThreadCountInvariant) {
+  const std::string serial = net_hash(1, Integrator::bdf2, 1.0 / 30, 20);
+  for (int threads : {2, 7}) {
+    EXPECT_EQ(net_hash(threads, Integrator::bdf2, 1.0 / 30, 20), serial) << threads << " threads";
+  }
+}
+
 }  // namespace
 }  // namespace plume

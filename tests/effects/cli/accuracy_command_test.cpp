@@ -65,8 +65,8 @@ TEST_F(AccuracyCli, ByDefaultStudiesEveryProblemAndMethodAndFitsTheirOrders) {
   EXPECT_NE(run.out.find("problem       method                    dt     tol    steps rejected   f_evals      error"),
             std::string::npos);
   const std::map<std::string, std::string> orders = orders_of(run.out);
-  // Six problems times fifteen methods, less the symplectic pair on the two first-order problems.
-  EXPECT_EQ(orders.size(), 6u * 15u - 4u);
+  // Six problems times sixteen methods, less the symplectic pair on the two first-order problems.
+  EXPECT_EQ(orders.size(), 6u * 16u - 4u);
   // On the smooth, non-stiff problems the default steps are asymptotic.
   const std::map<std::string, double> theory = {
       {"euler", 1},  {"midpoint", 2}, {"heun", 2}, {"ralston", 2},          {"kutta3", 3},
@@ -79,6 +79,9 @@ TEST_F(AccuracyCli, ByDefaultStudiesEveryProblemAndMethodAndFitsTheirOrders) {
   EXPECT_NEAR(std::stod(orders.at("projectile euler")), 1.0, 0.15);
   EXPECT_NEAR(std::stod(orders.at("projectile rk4")), 4.0, 0.15);
   EXPECT_NEAR(std::stod(orders.at("stiff_pair implicit_euler")), 1.0, 0.15);
+  EXPECT_NEAR(std::stod(orders.at("circle bdf2")), 2.0, 0.15);
+  // The implicit methods' numerical damping: one line per problem with an energy and step.
+  EXPECT_NE(run.out.find("energy circle        bdf2           dt 0.099733 kept 0.98"), std::string::npos) << run.out;
   EXPECT_EQ(orders.at("stiff_pair euler"), "n/a") << "blows up at every default step but the last";
   EXPECT_NE(run.out.find("skipped decay verlet: needs a second-order system\n"), std::string::npos);
 }

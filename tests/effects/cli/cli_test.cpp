@@ -174,7 +174,7 @@ TEST_F(EffectsCli, BadUsageExitsWithTwoAndOneLine) {
       {"simulate '" + kRain + "' --step 5",
        "plume: unknown option \"--step\" (did you mean \"--steps\"?) (see plume --help)\n"},
       {"simulate '" + kRain + "' --integrator rk5",
-       "plume: unknown integrator \"rk5\" (valid: euler, midpoint, rk4, symplectic_euler, verlet, implicit_euler)\n"},
+       "plume: unknown integrator \"rk5\" (valid: euler, midpoint, rk4, symplectic_euler, verlet, implicit_euler, bdf2)\n"},
       {"simulate '" + kRain + "' --hash=yes", "plume: --hash takes no value\n"},
       {"simulate '" + kRain + "' --steps", "plume: --steps needs a value\n"},
       {"simulate '" + kRain + "' --dump-every 5", "plume: --dump-every needs --dump FILE.csv\n"},

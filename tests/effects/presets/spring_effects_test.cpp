@@ -139,6 +139,23 @@ TEST(SpringEffects, AJelloIsALatticeAboveItsPosition) {
   EXPECT_EQ(world.slot_stats(0).type, "jello");
 }
 
+TEST(SpringEffects, AClothAndAJelloTakeBdf2FromTheScene) {
+  // "integrator": "bdf2" steps both meshes with BDF2 after an implicit Euler first step: each
+  // keeps a history at the scene's step, and the dropped jello lands on the ground unbroken.
+  World world(parse_scene(R"({"dt": 0.016666666666666666, "integrator": "bdf2",
+      "planes": [{"point": [0, 0, 0], "normal": [0, 1, 0]}],
+      "effects": [{"type": "cloth", "position": [0, 2, 0], "width": 8, "height": 8, "spacing": 0.1},
+                  {"type": "jello", "position": [3, 0.5, 0], "size": 3, "spacing": 0.2}]})", "bdf2.json"),
+              {.threads = 2});
+  EXPECT_EQ(world.integrator(), "bdf2");
+  for (int i = 0; i < 60; ++i) world.step();
+  for (const Effect& e : WorldAccess::impl(world).effects()) {
+    EXPECT_EQ(e.system()->spring_history().step, 1.0 / 60) << e.type();
+    EXPECT_TRUE(state_is_finite(e.system()->pool())) << e.type();
+    EXPECT_LT(max_spring_stretch(*e.system()), 1.2) << e.type();
+  }
+}
+
 TEST(SpringEffects, BadParametersNameTheirJsonPath) {
   EXPECT_EQ(effect_error(R"({"type": "cloth", "width": 1})"),
             "cloth.json: /effects/0/width: expected from 2 to 2048 particles, got 1");

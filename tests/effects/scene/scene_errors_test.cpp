@@ -97,7 +97,7 @@ TEST(EffectsSceneErrors, UnknownNames) {
             "rain.json: /effects/0/type: unknown effect type \"smok\" (did you mean \"smoke\"?)");
   EXPECT_EQ(error_of(R"({"integrator": "rk5"})"),
             "rain.json: /integrator: unknown integrator \"rk5\" "
-            "(valid: euler, midpoint, rk4, symplectic_euler, verlet, implicit_euler)");
+            "(valid: euler, midpoint, rk4, symplectic_euler, verlet, implicit_euler, bdf2)");
   EXPECT_EQ(error_of(R"({"forces": [{"type": "gravty"}]})"),
             "rain.json: /forces/0/type: unknown force type \"gravty\" (did you mean \"gravity\"?)");
   EXPECT_EQ(effect_error(R"("generate": {"layout": "w9"})"),
