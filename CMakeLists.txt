@@ -51,7 +51,8 @@ include(cmake/CompilerOptions.cmake)
 # source compiles once, a game links one archive, and the package exports one target.
 # Its interface is the public headers (include/plume/) and oneTBB, which they name
 # (tbb::task_arena); Eigen and nlohmann_json are header-only and private, needed to build
-# Plume but never by its users.
+# Plume but never by its users; libpng and OpenVDB are private too, but a static library's
+# users link them (PlumeConfig.cmake finds them).
 add_library(plume_engine STATIC)
 add_library(Plume::engine ALIAS plume_engine)
 set_target_properties(plume_engine PROPERTIES EXPORT_NAME engine)
@@ -60,7 +61,7 @@ target_include_directories(plume_engine PUBLIC
 target_link_libraries(plume_engine
   PUBLIC TBB::tbb
   PRIVATE $<BUILD_INTERFACE:plume::options> $<BUILD_INTERFACE:Eigen3::Eigen>
-          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PNG::PNG)
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PNG::PNG OpenVDB::openvdb)
 
 # The engine from inside: its internal headers ("core/...", "effects/...") and their
 # dependencies, for Plume's own renderer, accuracy study, programs, tests and benchmarks.

@@ -10,11 +10,13 @@ add_executable(plume_bench
   w6_render_bench.cpp
   w7_colliders_bench.cpp
   w8_interaction_bench.cpp
-  ${PROJECT_SOURCE_DIR}/tests/core/allocation_counter.cpp)
-# OSMesa: W6's bare draw calls OpenGL itself; Boost: the W1 and accuracy peers run Odeint.
+  ${PROJECT_SOURCE_DIR}/tests/core/allocation_counter.cpp
+  ${PROJECT_SOURCE_DIR}/tests/effects/scene/level_set_files.cpp)
+# OSMesa: W6's bare draw calls OpenGL itself; Boost: the W1 and accuracy peers run Odeint;
+# OpenVDB: W7/sdf writes its level set with OpenVDB's tools (the tests' level_set_files.cpp).
 target_link_libraries(plume_bench PRIVATE
   plume::engine_internals Plume::render plume::accuracy plume_game_loop_demo benchmark::benchmark
-  OSMesa::OSMesa Boost::headers)
+  OSMesa::OSMesa Boost::headers OpenVDB::openvdb)
 # W1/odeint_rk4_omp: Odeint's OpenMP algebra, where the compiler has OpenMP.
 find_package(OpenMP COMPONENTS CXX)
 if(OpenMP_CXX_FOUND)

@@ -5,18 +5,25 @@
 // W7/broad_phase/<colliders>: the same block against that many spheres over the same area
 // (each a metre across), for what the broad phase costs as colliders grow;
 // W7/grid_build/<colliders>: one rebuild of the grid over them, what a moving collider costs.
+//
+// W7/sdf: the same block against 16 rocks, each a level set of a 4 m sphere at 10 cm voxels
+// written by OpenVDB at the benchmark's start and read back as Plume's lattice (one lattice,
+// shared), sunk half into the ground on a 4 x 4 lattice over the block.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <vector>
 
 #include "bench/bench_arena.hpp"
+#include "effects/scene/level_set_file.hpp"
 #include "emitters/rain_block.hpp"
 #include "systems/particle_system.hpp"
+#include "tests/effects/scene/level_set_files.hpp"
 
 namespace plume::bench {
 namespace {
@@ -121,8 +128,33 @@ void w7_grid_build(benchmark::State& state) {
   benchmark::DoNotOptimize(set.grid_cells());
 }
 
+ColliderSet level_set_rocks() {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "plume_w7_rock.vdb";
+  test::write_sphere_level_set(file, "rock", {0.0f, 0.0f, 0.0f}, 4.0f, 0.1f);
+  const auto rock_lattice = std::make_shared<const LevelSetLattice>(read_level_set(file, "rock"));
+  std::filesystem::remove(file);
+  ColliderSet set;
+  for (int k = 0; k < 16; ++k) {
+    LevelSet shape = LevelSet::at_rest(rock_lattice);
+    shape.centre = lattice(k, 16, 0.0f);
+    Collider c;
+    c.shape = shape;
+    c.restitution = 0.3f;
+    c.friction = 0.4f;
+    set.add(c);
+  }
+  return set;
+}
+
+void w7_sdf(benchmark::State& state) {
+  ParticleModel model = w1_model();
+  model.colliders = level_set_rocks();
+  run(state, std::move(model), static_cast<std::size_t>(state.range(0)));
+}
+
 void register_w7() {
   benchmark::RegisterBenchmark("W7/colliders", w7_colliders)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("W7/sdf", w7_sdf)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("W7/broad_phase", w7_broad_phase)
       ->Arg(1)->Arg(64)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("W7/grid_build", w7_grid_build)->Arg(1)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);

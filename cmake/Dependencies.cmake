@@ -25,12 +25,12 @@ endif()
 if(plume_with_accuracy)
   plume_require(Boost 1.74 CONFIG)
 endif()
-# OpenVDB, for the particle caches the program writes (its CMake module ships in Debian's
-# libopenvdb-dev, beside the library).
-if(plume_with_cli)
-  list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
-  plume_require(OpenVDB)
-endif()
+# OpenVDB: the engine reads signed-distance colliders from level sets, the program writes
+# particle caches. Its CMake module ships in Debian's libopenvdb-dev, beside the library;
+# the installed package's config looks for it there too (PlumeConfig.cmake.in).
+set(PLUME_OPENVDB_MODULE_DIR /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
+list(APPEND CMAKE_MODULE_PATH ${PLUME_OPENVDB_MODULE_DIR})
+plume_require(OpenVDB)
 if(PLUME_BUILD_TESTS)
   plume_require(GTest)
 endif()

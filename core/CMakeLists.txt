@@ -5,6 +5,7 @@ target_sources(plume_engine PRIVATE
   colliders/collider_grid.cpp
   colliders/collider_set.cpp
   colliders/height_field.cpp
+  colliders/level_set.cpp
   colliders/solid_box.cpp
   colliders/solid_capsule.cpp
   colliders/solid_sphere.cpp

@@ -17,6 +17,7 @@ target_sources(plume_engine PRIVATE
   scene/closest_match.cpp
   scene/collider_parsers.cpp
   scene/grey_png.cpp
+  scene/level_set_file.cpp
   scene/effect_spec.cpp
   scene/json_document.cpp
   scene/json_reader.cpp

@@ -33,7 +33,11 @@ SurfaceDistance surface_distance(const Collider& c, const Vec3f& p) noexcept {
 }
 
 float segment_entry(const Collider& c, const Vec3f& p0, const Vec3f& s) noexcept {
-  if (c.inside) return segment_exit(c.shape, p0, s);
+  if (c.inside) {
+    // A level set need not be convex: it is marched from inside as from outside.
+    if (const auto* level_set = std::get_if<LevelSet>(&c.shape)) return segment_exit(*level_set, p0, s);
+    return segment_exit(c.shape, p0, s);
+  }
   return std::visit([&](const auto& shape) { return segment_entry(shape, p0, s); }, c.shape);
 }
 
@@ -50,6 +54,7 @@ Vec3f centre(const ColliderShape& shape) noexcept {
     Vec3f operator()(const HeightField& f) const {
       return f.origin + Vec3f(0.5f * f.size_x, 0.0f, 0.5f * f.size_z);
     }
+    Vec3f operator()(const LevelSet& s) const { return s.centre; }
   };
   return std::visit(Centre{}, shape);
 }
@@ -69,6 +74,10 @@ void move_shape(ColliderShape& shape, const Vec3f& to, const Eigen::Matrix3f& tu
       c.b = to + half;
     }
     void operator()(HeightField& f) const { f.origin = to - Vec3f(0.5f * f.size_x, 0.0f, 0.5f * f.size_z); }
+    void operator()(LevelSet& s) const {
+      s.centre = to;
+      s.rotation = turn * s.rotation;
+    }
   };
   std::visit(Move{to, turn}, shape);
 }

@@ -14,11 +14,12 @@
 #include "core/colliders/solid_box.hpp"
 #include "core/colliders/solid_capsule.hpp"
 #include "core/colliders/height_field.hpp"
+#include "core/colliders/level_set.hpp"
 #include "core/colliders/solid_sphere.hpp"
 
 namespace plume {
 
-using ColliderShape = std::variant<SolidSphere, SolidBox, SolidCapsule, HeightField>;
+using ColliderShape = std::variant<SolidSphere, SolidBox, SolidCapsule, HeightField, LevelSet>;
 
 struct Collider {
   std::string name;  // how a host finds it; may be empty
@@ -43,7 +44,7 @@ struct Collider {
 // The point the collider turns about and that move_to places.
 [[nodiscard]] Vec3f centre(const ColliderShape& shape) noexcept;
 // Places the shape's centre at `to` and turns it by `turn` about its centre (boxes and
-// capsules turn; spheres and height fields only move).
+// capsules and level sets turn; spheres and height fields only move).
 void move_shape(ColliderShape& shape, const Vec3f& to, const Eigen::Matrix3f& turn) noexcept;
 
 }  // namespace plume

@@ -1,5 +1,7 @@
 #include "core/colliders/collider_contact.hpp"
 
+#include "core/colliders/signed_distance.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -23,15 +25,17 @@ bool find_contact(const Collider& c, const Vec3f& p0, const Vec3f& p, Contact& c
     const Vec3f hit = p0 + t * s;
     const Vec3f normal = surface_distance(c, hit).normal;
     const Vec3f rest = (1.0f - t) * s;
-    Vec3f point = hit + rest - rest.dot(normal) * normal;
+    // Only the rest's way in is taken out: a step that starts on the surface and leaves it
+    // (just bounced, placed on it last step) goes its whole way.
+    Vec3f point = hit + rest - std::min(rest.dot(normal), 0.0f) * normal;
     const SurfaceDistance there = surface_distance(c, point);
     if (there.distance < 0.0f) point -= there.distance * there.normal;
     contact = {point, normal};
     return true;
   }
-  const SurfaceDistance end = surface_distance(c, p);
-  if (!(end.distance < c.epsilon)) return false;
-  contact = {p, end.normal};
+  // Most steps end far from the surface: the distance decides, the normal only where needed.
+  if (!(signed_distance(c, p) < c.epsilon)) return false;
+  contact = {p, surface_distance(c, p).normal};
   return true;
 }
 

@@ -7,7 +7,8 @@
 //     tested, so a step at any speed that crosses the collider is caught), or, failing that,
 //     the end p if it is within epsilon of the surface;
 //   - placement: the particle goes to c plus what is left of its step along the tangent
-//     plane there (so it slides), put back on the surface if that lies inside the solid;
+//     plane there (so it slides) and away from the surface (a step that starts on it and
+//     leaves is not held), put back on the surface if that lies inside the solid;
 //   - response at the contact normal N, relative to the surface velocity
 //     V_s = v + w x (c - centre): with V = v - V_s, V_N = (N . V) N, V_T = V - V_N,
 //       V' = V_T' - k_r V_N,   |V_T'| = max(0, |V_T| - mu (1 + k_r) |N . V|)   (Coulomb),

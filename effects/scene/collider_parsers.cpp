@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "effects/scene/grey_png.hpp"
+#include "effects/scene/level_set_file.hpp"
 #include "effects/scene/named_choice.hpp"
 
 namespace plume {
@@ -105,13 +106,28 @@ ColliderShape parse_height_field(const JsonObject& o) {
   return f;
 }
 
+// The .vdb is found beside the scene file that names it; its grid is read at once.
+ColliderShape parse_level_set(const JsonObject& o) {
+  allow(o, {"file", "grid"});
+  const JsonNode file_node = o.at("file");
+  const std::filesystem::path file = std::filesystem::path(o.node().source()).parent_path() / file_node.string();
+  const JsonNode grid_node = o.at("grid");
+  const std::string grid = grid_node.string();
+  try {
+    return LevelSet::at_rest(std::make_shared<const LevelSetLattice>(read_level_set(file, grid)));
+  } catch (const std::runtime_error& e) {
+    file_node.fail(std::string("cannot read level set ") + e.what());
+  }
+}
+
 using ShapeParser = ColliderShape (*)(const JsonObject&);
 
-constexpr std::array<NamedChoice<ShapeParser>, 4> kShapeTypes = {{
+constexpr std::array<NamedChoice<ShapeParser>, 5> kShapeTypes = {{
     {"sphere", parse_sphere},
     {"box", parse_box},
     {"capsule", parse_capsule},
     {"heightfield", parse_height_field},
+    {"sdf", parse_level_set},
 }};
 
 Collider parse_collider(const JsonNode& node) {

@@ -7,6 +7,9 @@
 //   {"type": "heightfield", "image": "terrain.png", "origin": [...], "size": [sx, sz], "height": h}
 //     an 8- or 16-bit grey PNG beside the scene file, its columns along x and rows along z
 //     from the origin; y = origin.y + h * grey (core/colliders/height_field.hpp)
+//   {"type": "sdf", "file": "shape.vdb", "grid": "surface"}
+//     a float level set in an OpenVDB file beside the scene file, solid where phi < 0, in the
+//     file's world frame (core/colliders/level_set.hpp, effects/scene/level_set_file.hpp)
 // each with "name", "restitution" (0.5), "friction" (0), "epsilon" (0.001), "inside" (false:
 // true keeps particles in), "kill" (false: true removes those that touch it), "velocity" and
 // "angular_velocity" (rad/s about the centre; [0, 0, 0]). Radii are positive, half extents

@@ -2,8 +2,8 @@
 # Plume as a game gets it: installs an already-built build folder into a temporary prefix,
 # builds tests/consumer against it with find_package(Plume), and checks that
 #   - the consumer's World state hash equals `plume simulate SCENE --steps N --hash`;
-#   - the consumer, linking Plume::engine alone, links no OSMesa (libpng it does: the
-#     engine reads height-field colliders from grey PNGs);
+#   - the consumer, linking Plume::engine alone, links no OSMesa (libpng and OpenVDB it
+#     does: the engine reads height-field colliders from grey PNGs, SDF colliders from .vdb);
 #   - a second program, linking Plume::render (COMPONENTS render), draws a frame to a PNG.
 #   tests/consumer/check.sh [BUILD_DIR]     (default build/; .ci/run runs it after the tests)
 # Only the consumer is compiled; the prefix is removed afterwards.

@@ -10,6 +10,7 @@ plume_test_binary(plume_core_tests
   colliders/collider_grid_test.cpp
   colliders/collider_response_test.cpp
   colliders/collider_shapes_test.cpp
+  colliders/level_set_test.cpp
   force_field_test.cpp
   random_test.cpp
   curl_noise_test.cpp

@@ -33,6 +33,8 @@ target_compile_definitions(plume_world_tests PRIVATE
 plume_test_binary(plume_effects_tests
   scene/closest_match_test.cpp
   scene/collider_scene_test.cpp
+  scene/sdf_collider_test.cpp
+  scene/level_set_files.cpp
   scene/json_document_test.cpp
   scene/scene_test.cpp
   scene/scene_errors_test.cpp

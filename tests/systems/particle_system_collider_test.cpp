@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -67,7 +68,30 @@ TEST(ParticleSystemColliders, ADrainRemovesParticlesFromAPoolWithoutLife) {
   EXPECT_LT(pool.alive(), 2000u - 700u);
 }
 
-// W1's block under rocks, a roof, a terrain and a moving paddle.
+// A level set of a 1 m sphere, sampled at 10 cm, turning about y at 2 rad/s.
+Collider spinning_level_set_rock() {
+  auto lattice = std::make_shared<LevelSetLattice>();
+  lattice->lower = Vec3f::Constant(-1.3f);
+  lattice->voxel = 0.1f;
+  lattice->counts = {27, 27, 27};
+  for (std::size_t k = 0; k < 27; ++k) {
+    for (std::size_t j = 0; j < 27; ++j) {
+      for (std::size_t i = 0; i < 27; ++i) {
+        const Vec3f x = lattice->lower + 0.1f * Vec3f(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k));
+        lattice->samples.push_back(std::clamp(x.norm() - 1.0f, -0.3f, 0.3f));
+      }
+    }
+  }
+  LevelSet shape = LevelSet::at_rest(lattice);
+  shape.centre = {-20.0f, 0.6f, -49.5f};
+  Collider rock;
+  rock.shape = shape;
+  rock.friction = 0.2f;
+  rock.angular_velocity = {0.0f, 2.0f, 0.0f};
+  return rock;
+}
+
+// W1's block under rocks, a roof, a terrain, a moving paddle and a spinning level set.
 ParticleSystem rocky_w1(std::size_t n) {
   ParticleSystem system = testing::w1_system(n);
   ColliderSet& set = system.colliders();
@@ -101,6 +125,7 @@ ParticleSystem rocky_w1(std::size_t n) {
   Collider ground;
   ground.shape = terrain;
   set.add(ground);
+  set.add(spinning_level_set_rock());
   return system;
 }
 
