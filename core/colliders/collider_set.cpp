@@ -36,6 +36,11 @@ void ColliderSet::place(std::size_t i, const Vec3f& to, const Eigen::Matrix3f& t
   c.velocity = velocity;
 }
 
+void ColliderSet::settle() noexcept {
+  std::fill(placed_.begin(), placed_.end(), Vec3f::Zero());
+  dirty_ = true;
+}
+
 void ColliderSet::advance(float h) {
   bool moving = false;
   for (std::size_t i = 0; i < colliders_.size(); ++i) {

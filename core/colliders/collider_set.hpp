@@ -31,6 +31,9 @@ class ColliderSet {
   // Puts collider i's centre at `centre`, turns it by `turn` and gives it `velocity`, as a
   // host that moves it with a game object does. The jump counts as the next step's motion.
   void place(std::size_t i, const Vec3f& centre, const Eigen::Matrix3f& turn, const Vec3f& velocity);
+  // Forgets the jumps placed since the last step: for a set that is not stepping yet (an
+  // effect's blueprint), where a collider is placed is where it starts, not a motion.
+  void settle() noexcept;
 
   // Moves the kinematic colliders through a step of h seconds, before the step.
   void advance(float h);

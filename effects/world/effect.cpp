@@ -98,6 +98,19 @@ void Effect::move(Vec3f position, Vec3f velocity) {
   anchor_time_ = std::max(time_, placement_.start);
 }
 
+void Effect::place_collider(std::size_t i, const Vec3f& centre, const Eigen::Matrix3f& turn, const Vec3f& velocity) {
+  for (EffectLayer& layer : layers_) {
+    ColliderSet& blueprint = layer.blueprint.model.colliders;
+    if (i < blueprint.colliders().size()) {
+      blueprint.place(i, centre, turn, velocity);
+      blueprint.settle();
+    }
+    if (layer.system && i < layer.system->colliders().colliders().size()) {
+      layer.system->colliders().place(i, centre, turn, velocity);
+    }
+  }
+}
+
 void Effect::cap_particles(std::size_t most) {
   if (fixed_set_ || layers_.front().system) return;  // built as it is, or allocated already
   std::size_t total = 0;

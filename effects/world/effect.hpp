@@ -70,6 +70,10 @@ class Effect {
   void halt();
   // Puts the emitter at `position`, moving on at `velocity` from now on.
   void move(Vec3f position, Vec3f velocity);
+  // Places collider i of every layer's set (the scene's colliders come first in each; a layer
+  // with fewer has none of the scene's), in its running system and in its blueprint, which
+  // a pool allocated later starts from (ColliderSet::place).
+  void place_collider(std::size_t i, const Vec3f& centre, const Eigen::Matrix3f& turn, const Vec3f& velocity);
   // Shrinks the layers' pools so that together they hold at most `most` particles (before
   // they are allocated; a fixed set is left as built).
   void cap_particles(std::size_t most);

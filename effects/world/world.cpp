@@ -31,6 +31,10 @@ bool World::move(EffectHandle handle, Float3 position, Float3 velocity) {
   return impl_->move(handle, to_vec3f(position), to_vec3f(velocity));
 }
 bool World::culled(EffectHandle handle) const noexcept { return impl_->culled(handle); }
+ColliderHandle World::find_collider(std::string_view name) const noexcept { return impl_->find_collider(name); }
+bool World::move_collider(ColliderHandle handle, Float3 centre, Rotation rotation, Float3 velocity) {
+  return impl_->move_collider(handle, to_vec3f(centre), rotation, to_vec3f(velocity));
+}
 
 std::optional<EffectStats> World::stats(EffectHandle handle) const noexcept { return impl_->stats(handle); }
 std::size_t World::slot_count() const noexcept { return impl_->effects().size(); }

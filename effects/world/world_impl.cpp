@@ -1,5 +1,6 @@
 #include "effects/world/world_impl.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -101,6 +102,7 @@ WorldImpl::WorldImpl(SceneData scene, WorldOptions options)
     own_arena_.emplace(concurrency);
     arena_ = &*own_arena_;
   }
+  collider_turns_.assign(colliders_.size(), Eigen::Matrix3f::Identity());
   const SceneContext context{forces_, planes_, dt_, seed_, colliders_};
   effects_.reserve(scene_effects_.size());
   for (const EffectSpec& description : scene_effects_) {
@@ -292,6 +294,31 @@ bool WorldImpl::move(EffectHandle handle, Vec3f position, Vec3f velocity) {
   const auto s = slot_of(handle);
   if (!s) return false;
   effects_[*s].move(position, velocity);
+  return true;
+}
+
+ColliderHandle WorldImpl::find_collider(std::string_view name) const noexcept {
+  for (std::size_t i = 0; i < colliders_.size(); ++i) {
+    if (!name.empty() && colliders_[i].name == name) return ColliderHandle(static_cast<std::uint32_t>(i));
+  }
+  return {};
+}
+
+bool WorldImpl::move_collider(ColliderHandle handle, Vec3f centre, Rotation rotation, Vec3f velocity) {
+  const Eigen::Quaternionf q(rotation.w, rotation.x, rotation.y, rotation.z);
+  if (!finite(centre) || !finite(velocity) || !q.coeffs().allFinite() || q.norm() == 0.0f) {
+    throw std::invalid_argument("World::move_collider needs a finite centre, velocity and non-zero rotation");
+  }
+  if (!handle || handle.index() >= colliders_.size()) return false;
+  const std::size_t i = handle.index();
+  // The host gives the orientation from the scene's; the sets take a turn from where it is.
+  const Eigen::Matrix3f orientation = q.normalized().toRotationMatrix();
+  const Eigen::Matrix3f turn = orientation * collider_turns_[i].transpose();
+  collider_turns_[i] = orientation;
+  Collider& scene_collider = colliders_[i];
+  move_shape(scene_collider.shape, centre, turn);
+  scene_collider.velocity = velocity;
+  for (Effect& effect : effects_) effect.place_collider(i, centre, turn, velocity);
   return true;
 }
 

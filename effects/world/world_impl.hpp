@@ -12,12 +12,14 @@
 #include <string_view>
 #include <vector>
 
+#include <plume/collider_handle.hpp>
 #include <plume/effect_handle.hpp>
 #include <plume/effect_rules.hpp>
 #include <plume/effect_stats.hpp>
 #include <plume/numerical_fault.hpp>
 #include <plume/particle_view.hpp>
 #include <plume/plane_view.hpp>
+#include <plume/rotation.hpp>
 #include <plume/trigger_overrides.hpp>
 #include <plume/world_event.hpp>
 #include <plume/world_options.hpp>
@@ -79,6 +81,11 @@ class WorldImpl {
   bool move(EffectHandle handle, Vec3f position, Vec3f velocity = Vec3f::Zero());
   // Whether the effect is culled now (off-screen or far, by the last view set).
   [[nodiscard]] bool culled(EffectHandle handle) const noexcept;
+  // The scene collider of this name, or a null handle.
+  [[nodiscard]] ColliderHandle find_collider(std::string_view name) const noexcept;
+  // Moves the scene collider in every effect, and in the scene's list for effects built
+  // later (World::move_collider).
+  bool move_collider(ColliderHandle handle, Vec3f centre, Rotation rotation, Vec3f velocity);
 
   // Sets the camera culling tests against (aspect: width / height). Until one is set,
   // nothing is culled.
@@ -163,6 +170,8 @@ class WorldImpl {
   std::vector<ForceField> forces_;
   std::vector<Plane> planes_;
   std::vector<Collider> colliders_;
+  // Each scene collider's orientation relative to the scene's, as the host last set it.
+  std::vector<Eigen::Matrix3f> collider_turns_;
   std::vector<EffectSpec> scene_effects_;
   WorldOptions options_;
   std::optional<tbb::task_arena> own_arena_;

@@ -40,6 +40,7 @@
 #include <string_view>
 
 #include <plume/camera.hpp>
+#include <plume/collider_handle.hpp>
 #include <plume/effect_handle.hpp>
 #include <plume/effect_rules.hpp>
 #include <plume/effect_stats.hpp>
@@ -47,6 +48,7 @@
 #include <plume/numerical_fault.hpp>
 #include <plume/particle_view.hpp>
 #include <plume/plane_view.hpp>
+#include <plume/rotation.hpp>
 #include <plume/scene.hpp>
 #include <plume/trigger_overrides.hpp>
 #include <plume/world_event.hpp>
@@ -102,6 +104,17 @@ class World {
   bool move(EffectHandle handle, Float3 position, Float3 velocity = {});
   // Whether the effect is culled now (off-screen or far, by the last view set).
   [[nodiscard]] bool culled(EffectHandle handle) const noexcept;
+
+  // The scene collider of this "name" (the scene's top-level "colliders"), or a null handle.
+  [[nodiscard]] ColliderHandle find_collider(std::string_view name) const noexcept;
+  // Puts the collider where a game object is: its centre (the point it turns about: a
+  // sphere's or box's centre, a capsule's middle, a height field's or level set's box middle)
+  // at `centre`, turned by `rotation` from how the scene placed it, moving on at `velocity`
+  // (its surface velocity in the response). Every effect's copy moves, those not started yet
+  // included; the jump counts as the next step's motion, so no particle is passed. False for
+  // a null or unknown handle; throws std::invalid_argument for a non-finite value or a zero
+  // rotation.
+  bool move_collider(ColliderHandle handle, Float3 centre, Rotation rotation = {}, Float3 velocity = {});
 
   // What the effect is doing and has done, or nothing for a stale or null handle.
   [[nodiscard]] std::optional<EffectStats> stats(EffectHandle handle) const noexcept;

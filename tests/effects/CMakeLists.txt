@@ -6,6 +6,7 @@ set(plume_world_test_sources
   world/step_allocation_test.cpp
   world/world_advance_test.cpp
   world/world_budget_test.cpp
+  world/world_colliders_test.cpp
   world/world_culling_test.cpp
   world/world_guard_test.cpp
   world/world_test.cpp
