@@ -20,6 +20,9 @@ struct Contact {
 // Where the step meets the surface, if it does.
 bool find_contact(const Collider& c, const Vec3f& p0, const Vec3f& p, Contact& contact) noexcept {
   const Vec3f s = p - p0;
+  // A level set's phi falls by at most |s|_1 along the step (level_set.hpp): one lookup
+  // settles a step that stays further than that from its surface.
+  if (std::holds_alternative<LevelSet>(c.shape) && signed_distance(c, p0) > c.epsilon + s.lpNorm<1>()) return false;
   const float t = segment_entry(c, p0, s);
   if (t <= 1.0f) {
     const Vec3f hit = p0 + t * s;
