@@ -6,6 +6,7 @@ set(plume_world_test_sources
   world/step_allocation_test.cpp
   world/world_advance_test.cpp
   world/world_budget_test.cpp
+  world/world_colliders_test.cpp
   world/world_culling_test.cpp
   world/world_guard_test.cpp
   world/world_test.cpp
@@ -33,6 +34,8 @@ target_compile_definitions(plume_world_tests PRIVATE
 plume_test_binary(plume_effects_tests
   scene/closest_match_test.cpp
   scene/collider_scene_test.cpp
+  scene/sdf_collider_test.cpp
+  scene/level_set_files.cpp
   scene/json_document_test.cpp
   scene/scene_test.cpp
   scene/scene_errors_test.cpp
