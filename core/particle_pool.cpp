@@ -44,6 +44,13 @@ ParticlePool::ParticlePool(const PoolDescription& description) : capacity_(descr
   dying_.reset(capacity_);
 }
 
+void ParticlePool::restore_counts(std::size_t alive, std::uint64_t next_serial, std::uint64_t overflowed) noexcept {
+  alive_ = std::min(alive, capacity_);
+  next_serial_ = next_serial;
+  overflowed_ = overflowed;
+  std::fill(dying_.data(), dying_.data() + capacity_, std::uint8_t{0});
+}
+
 SpawnRange ParticlePool::spawn(std::size_t count) {
   const std::size_t granted = std::min(count, capacity_ - alive_);
   overflowed_ += count - granted;

@@ -95,6 +95,10 @@ class ParticlePool {
   std::size_t compact() noexcept;
 
   [[nodiscard]] std::uint64_t next_serial() const noexcept { return next_serial_; }
+  // For a checkpoint being restored: the serial column to fill, and the counts it held.
+  // restore_counts() takes alive <= capacity() (clamped) and clears the kill marks.
+  [[nodiscard]] std::uint64_t* serial() noexcept { return serial_.data(); }
+  void restore_counts(std::size_t alive, std::uint64_t next_serial, std::uint64_t overflowed) noexcept;
   [[nodiscard]] std::uint64_t overflowed() const noexcept { return overflowed_; }
   // Bytes held by the columns: what this pool costs in memory.
   [[nodiscard]] std::size_t bytes() const noexcept;

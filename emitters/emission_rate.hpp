@@ -12,6 +12,14 @@ class EmissionRate {
   explicit EmissionRate(double rate = 0.0) : rate_(rate) {}
 
   // Particles due over the next dt seconds.
+  // The particles per second and the fraction owed: what a checkpoint keeps of the clock.
+  [[nodiscard]] double rate() const noexcept { return rate_; }
+  [[nodiscard]] double carry() const noexcept { return carry_; }
+  void restore(double rate, double carry) noexcept {
+    rate_ = rate;
+    carry_ = carry;
+  }
+
   std::uint64_t due(double dt) noexcept {
     const double owed = carry_ + rate_ * dt;
     const double whole = std::floor(owed);

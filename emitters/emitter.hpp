@@ -51,6 +51,10 @@ class EmissionSchedule {
     return rate_.due(dt) + burst_count(emitter.bursts, t, t + dt);
   }
 
+  // The clock's state, for checkpoints (bursts are timed by the effect's clock, not here).
+  [[nodiscard]] const EmissionRate& rate() const noexcept { return rate_; }
+  [[nodiscard]] EmissionRate& rate() noexcept { return rate_; }
+
  private:
   EmissionRate rate_;
 };

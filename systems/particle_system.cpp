@@ -97,6 +97,22 @@ ParticleSystem& ParticleSystem::operator=(ParticleSystem&&) noexcept = default;
 
 int ParticleSystem::last_solver_iterations() const noexcept { return implicit_ ? implicit_->last_iterations() : 0; }
 
+void ParticleSystem::restore_clock(double time, std::uint64_t particle_steps) noexcept {
+  time_ = time;
+  particle_steps_ = particle_steps;
+}
+
+std::span<const double> ParticleSystem::implicit_warm_start() const noexcept {
+  return implicit_ ? implicit_->warm_start() : std::span<const double>{};
+}
+
+bool ParticleSystem::restore_implicit_warm_start(std::span<const double> dv) {
+  if (dv.empty()) return true;
+  if (model_.springs.empty()) return false;
+  if (!implicit_) implicit_ = std::make_unique<SpringImplicitEuler>();
+  return implicit_->restore_warm_start(model_.springs, pool_.column(Attribute::inverse_mass), pool_.alive(), dv);
+}
+
 void ParticleSystem::restart(double t) noexcept {
   pool_.clear();
   deaths_.clear();

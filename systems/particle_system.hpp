@@ -98,6 +98,14 @@ class ParticleSystem {
   // Conjugate-gradient iterations of the last implicit Euler step on springs (0 before one).
   [[nodiscard]] int last_solver_iterations() const noexcept;
 
+  // What a checkpoint keeps beyond the pool: the clock and work count, and the implicit
+  // solver's warm start on springs (empty until its first step).
+  void restore_clock(double time, std::uint64_t particle_steps) noexcept;
+  [[nodiscard]] std::span<const double> implicit_warm_start() const noexcept;
+  // Takes `dv` as the implicit solver's warm start for the pool as it is now; false when it
+  // does not fit the pool's free particles.
+  bool restore_implicit_warm_start(std::span<const double> dv);
+
  private:
   struct Scratch;
   struct ChunkScratches;

@@ -115,6 +115,14 @@ void SpringImplicitEuler::build_pattern(const SpringSet& springs, const float* i
   mass_norm_ = std::sqrt(mass_norm_);
 }
 
+bool SpringImplicitEuler::restore_warm_start(const SpringSet& springs, const float* inverse_mass, std::size_t n,
+                                             std::span<const double> dv) {
+  build_pattern(springs, inverse_mass, n);
+  if (static_cast<Eigen::Index>(dv.size()) != dv_.size()) return false;
+  std::copy(dv.begin(), dv.end(), dv_.data());
+  return true;
+}
+
 void SpringImplicitEuler::accumulate_forces(const ParticleModel& model, const ParticleSpan& state, const float* mass,
                                             double t) {
   const std::size_t n = state.n;

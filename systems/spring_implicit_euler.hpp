@@ -30,6 +30,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/aligned_buffer.hpp"
@@ -52,6 +53,15 @@ class SpringImplicitEuler {
   // Conjugate-gradient iterations and relative residual of the last step's solve.
   [[nodiscard]] int last_iterations() const noexcept { return iterations_; }
   [[nodiscard]] double last_residual() const noexcept { return residual_; }
+
+  // The last step's dv over the free particles (empty before the first step): the next
+  // solve's initial guess, which a checkpoint keeps so that a resumed run solves alike.
+  [[nodiscard]] std::span<const double> warm_start() const noexcept { return {dv_.data(), std::size_t(dv_.size())}; }
+  // Builds the pattern for the pinning in `inverse_mass` (n particles) and takes `dv` as the
+  // warm start, as if the step that left it had just run. False (nothing taken) when `dv`
+  // does not have three values per free particle.
+  bool restore_warm_start(const SpringSet& springs, const float* inverse_mass, std::size_t n,
+                          std::span<const double> dv);
 
  private:
   // The phases of step(), in order.

@@ -36,6 +36,15 @@ void ColliderSet::place(std::size_t i, const Vec3f& to, const Eigen::Matrix3f& t
   c.velocity = velocity;
 }
 
+// The broad phase is rebuilt before the next step from the pose, as after any change.
+void ColliderSet::restore_pose(std::size_t i, const ColliderShape& shape, const Vec3f& velocity,
+                               const Vec3f& angular_velocity) {
+  colliders_[i].shape = shape;
+  colliders_[i].velocity = velocity;
+  colliders_[i].angular_velocity = angular_velocity;
+  dirty_ = true;
+}
+
 void ColliderSet::advance(float h) {
   bool moving = false;
   for (std::size_t i = 0; i < colliders_.size(); ++i) {

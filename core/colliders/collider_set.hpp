@@ -32,6 +32,9 @@ class ColliderSet {
   // host that moves it with a game object does. The jump counts as the next step's motion.
   void place(std::size_t i, const Vec3f& centre, const Eigen::Matrix3f& turn, const Vec3f& velocity);
 
+  // Sets collider i's shape (its pose) and motion as a checkpoint held them, between steps.
+  void restore_pose(std::size_t i, const ColliderShape& shape, const Vec3f& velocity, const Vec3f& angular_velocity);
+
   // Moves the kinematic colliders through a step of h seconds, before the step.
   void advance(float h);
 

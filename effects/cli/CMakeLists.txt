@@ -23,6 +23,6 @@ add_executable(plume
   stability_report.cpp
   usage.cpp
   work_precision_plot.cpp)
-target_link_libraries(plume PRIVATE Plume::render plume::accuracy plume::cache plume::engine_internals)
+target_link_libraries(plume PRIVATE Plume::render plume::accuracy plume::cache plume::checkpoint plume::engine_internals)
 target_compile_definitions(plume PRIVATE PLUME_VERSION="${PROJECT_VERSION}")
 set_target_properties(plume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

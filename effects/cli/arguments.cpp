@@ -32,7 +32,13 @@ Integrator integrator_value(std::string_view /*option*/, std::string_view text) 
 
 using Option = OptionSpec<SimulateOptions>;
 
-constexpr std::array<Option, 11> kSimulateOptions = {{
+// A file name option's value: not empty.
+std::string file_value(std::string_view option, std::string_view text) {
+  if (text.empty()) throw UsageError(std::string(option) + ": expected a file name");
+  return std::string(text);
+}
+
+constexpr std::array<Option, 14> kSimulateOptions = {{
     {"--steps", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.steps = unsigned_value(n, v); }},
     {"--threads", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.threads = threads_value(n, v); }},
     {"--integrator", true,
@@ -61,6 +67,11 @@ constexpr std::array<Option, 11> kSimulateOptions = {{
      }},
     {"--cache-every", true,
      [](SimulateOptions& o, std::string_view n, std::string_view v) { o.cache_every = positive_value(n, v); }},
+    {"--checkpoint", true,
+     [](SimulateOptions& o, std::string_view n, std::string_view v) { o.checkpoint = file_value(n, v); }},
+    {"--checkpoint-every", true,
+     [](SimulateOptions& o, std::string_view n, std::string_view v) { o.checkpoint_every = positive_value(n, v); }},
+    {"--resume", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.resume = file_value(n, v); }},
 }};
 
 Command parse_simulate(std::span<const std::string_view> args) {
@@ -76,6 +87,7 @@ Command parse_simulate(std::span<const std::string_view> args) {
   if (options.dump_every && !options.dump) throw UsageError("--dump-every needs --dump FILE.csv");
   if (options.cache_every && !options.cache) throw UsageError("--cache-every needs --cache DIR");
   if (options.cache_format && !options.cache) throw UsageError("--cache-format needs --cache DIR");
+  if (options.checkpoint_every && !options.checkpoint) throw UsageError("--checkpoint-every needs --checkpoint FILE");
   return options;
 }
 

@@ -33,6 +33,9 @@ struct SimulateOptions {
   std::optional<std::string> cache;           // folder of per-frame particle caches
   std::optional<CacheFormat> cache_format;   // with cache: vdb (the default), ply or vtk
   std::optional<std::uint64_t> cache_every;   // with cache: every K steps (default: one frame's steps)
+  std::optional<std::string> checkpoint;       // the state after the run (and on a stop)
+  std::optional<std::uint64_t> checkpoint_every;  // with checkpoint: rewritten every K steps too
+  std::optional<std::string> resume;           // a checkpoint to continue from
 };
 
 // plume effects: the presets and their parameters.

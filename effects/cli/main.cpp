@@ -1,7 +1,8 @@
 // The plume program: parses the command line, runs the command, and turns every failure
 // into one line on stderr and an exit status (0 success, 1 runtime failure, 2 bad usage
-// or bad input, 3 a simulation the numerical guard stopped, 128 + n stopped by signal n:
-// SIGTERM, SIGINT or SIGHUP).
+// or bad input, 3 a simulation the numerical guard stopped, 4 a simulation stopped by a
+// signal once it had written its checkpoint, 128 + n stopped by signal n: SIGTERM, SIGINT
+// or SIGHUP).
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -12,6 +13,7 @@
 
 #include <plume/scene_error.hpp>
 
+#include "effects/checkpoint/checkpoint_error.hpp"
 #include "effects/cli/accuracy_command.hpp"
 #include "effects/cli/arguments.hpp"
 #include "effects/cli/atomic_output_file.hpp"
@@ -30,6 +32,7 @@ constexpr int kSuccess = 0;
 constexpr int kRuntimeFailure = 1;
 constexpr int kBadInput = 2;
 constexpr int kSimulationFault = 3;
+constexpr int kStoppedAtCheckpoint = 4;
 constexpr int kStoppedBySignal = 128;
 
 // "plume: <message>" on one line: control characters from file or option text are
@@ -105,6 +108,10 @@ int main(int argc, char** argv) {
     return report(e.what(), kBadInput);
   } catch (const plume::SceneError& e) {
     return report(e.what(), kBadInput);
+  } catch (const plume::CheckpointError& e) {
+    return report(e.what(), kBadInput);
+  } catch (const plume::cli::StopCheckpointed& e) {
+    return report(e.what(), kStoppedAtCheckpoint);
   } catch (const plume::cli::StopRequested& e) {
     return report(e.what(), kStoppedBySignal + e.signal());
   } catch (const plume::cli::SimulationFault& e) {

@@ -26,6 +26,16 @@ std::string file_stem(std::string_view effect) {
   return stem;
 }
 
+// The names of the world's effects, each once, in slot order.
+std::vector<std::string> effect_names(const World& world) {
+  std::vector<std::string> effects;
+  for (std::size_t slot = 0; slot < world.slot_count(); ++slot) {
+    const std::string name(world.slot_stats(slot).name);
+    if (std::find(effects.begin(), effects.end(), name) == effects.end()) effects.push_back(name);
+  }
+  return effects;
+}
+
 }  // namespace
 
 ParticleCacheWriter::ParticleCacheWriter(fs::path folder, CacheFormat format)
@@ -44,15 +54,25 @@ std::string ParticleCacheWriter::file_name(std::string_view effect, std::uint64_
   return file_stem(effect) + "." + number + "." + std::string(extension(format_));
 }
 
+void ParticleCacheWriter::resume(const World& world, std::span<const double> frame_times) {
+  keep_existing_ = true;
+  if (format_ != CacheFormat::vtk) return;
+  for (const std::string& effect : effect_names(world)) {
+    for (std::uint64_t frame = 0; frame < frame_times.size(); ++frame) {
+      const std::string name = file_name(effect, frame);
+      if (fs::exists(folder_ / name)) add_to_index(effect, name, frame_times[frame]);
+    }
+  }
+}
+
 void ParticleCacheWriter::write(const World& world, std::uint64_t frame) {
   // Every effect has a file each frame, an empty one while it has no live particles, so a
   // sequence has no gaps; an effect's layers come in the order the World lists them.
-  std::vector<std::string> effects;
-  for (std::size_t slot = 0; slot < world.slot_count(); ++slot) {
-    const std::string name(world.slot_stats(slot).name);
-    if (std::find(effects.begin(), effects.end(), name) == effects.end()) effects.push_back(name);
-  }
-  for (const std::string& effect : effects) {
+  for (const std::string& effect : effect_names(world)) {
+    if (keep_existing_ && fs::exists(folder_ / file_name(effect, frame))) {
+      if (format_ == CacheFormat::vtk) add_to_index(effect, file_name(effect, frame), world.time());
+      continue;
+    }
     frame_.reset(effect, world.time(), world.steps_taken());
     for (const ParticleView& view : world.particles()) {
       if (view.effect_name == effect) frame_.append(view);
@@ -77,11 +97,13 @@ void ParticleCacheWriter::write_frame(const CacheFrame& frame, std::uint64_t num
       break;
   }
   file.commit();
-  if (format_ != CacheFormat::vtk) return;
+  if (format_ == CacheFormat::vtk) add_to_index(frame.effect, name, frame.time);
+}
 
-  auto index = std::find_if(indexes_.begin(), indexes_.end(), [&](const Index& i) { return i.effect == frame.effect; });
-  if (index == indexes_.end()) index = indexes_.insert(indexes_.end(), Index{frame.effect, {}});
-  index->entries.push_back({name, frame.time});
+void ParticleCacheWriter::add_to_index(std::string_view effect, const std::string& file, double time) {
+  auto index = std::find_if(indexes_.begin(), indexes_.end(), [&](const Index& i) { return i.effect == effect; });
+  if (index == indexes_.end()) index = indexes_.insert(indexes_.end(), Index{std::string(effect), {}});
+  index->entries.push_back({file, time});
   write_index(*index);
 }
 

@@ -5,6 +5,7 @@
 // collection ParaView opens as one time series, rewritten after every frame so that it
 // lists exactly the frames on disk.
 #include <cstdint>
+#include <span>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -26,6 +27,12 @@ class ParticleCacheWriter {
   // Writes frame `frame` of every effect in `world`, as it is now. Throws OutputError.
   void write(const World& world, std::uint64_t frame);
 
+  // For a run resumed from a checkpoint: frames [0, frames_before) were written by the runs
+  // before it (frame f at time frame_times[f]); the .pvd indexes list those on disk, and
+  // from now on a file already on disk (whole: it was renamed into place) is kept as it is,
+  // not written again, as a deterministic run would write the same bytes.
+  void resume(const World& world, std::span<const double> frame_times);
+
   // The file of `effect` at `frame`: "smoke.0012.ply".
   [[nodiscard]] std::string file_name(std::string_view effect, std::uint64_t frame) const;
 
@@ -36,12 +43,14 @@ class ParticleCacheWriter {
   };
 
   void write_frame(const CacheFrame& frame, std::uint64_t number);
+  void add_to_index(std::string_view effect, const std::string& file, double time);
   void write_index(const Index& index);
 
   std::filesystem::path folder_;
   CacheFormat format_;
   CacheFrame frame_;
   std::vector<Index> indexes_;  // VTK only: each effect's frames so far
+  bool keep_existing_ = false;  // resumed: files on disk are whole frames of this run
 };
 
 }  // namespace plume::cli

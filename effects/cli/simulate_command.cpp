@@ -4,7 +4,10 @@
 #include <tbb/info.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <vector>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -12,6 +15,8 @@
 
 #include <plume/world.hpp>
 
+#include "effects/checkpoint/checkpoint.hpp"
+#include "effects/checkpoint/scene_fingerprint.hpp"
 #include "effects/cli/atomic_output_file.hpp"
 #include "effects/cli/csv_dump.hpp"
 #include "effects/cli/particle_cache_writer.hpp"
@@ -19,6 +24,7 @@
 #include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/stability_report.hpp"
 #include "effects/cli/stop_request.hpp"
+#include "effects/scene/text_file.hpp"
 
 namespace plume::cli {
 namespace {
@@ -27,6 +33,40 @@ namespace {
 std::uint64_t cache_interval(const SimulateOptions& options, const World& world) {
   if (options.cache_every) return *options.cache_every;
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / (world.fps() * world.dt()))));
+}
+
+// The scene and step the run's state belongs to (scene_fingerprint.hpp).
+std::uint64_t fingerprint(const SimulateOptions& options, const World& world) {
+  return scene_fingerprint(read_text_file(options.scene, "scene"), world.dt(), world.integrator());
+}
+
+// Writes the checkpoint whole under its name, or not at all (AtomicOutputFile).
+void write_checkpoint(const std::string& path, const World& world, std::uint64_t fingerprint) {
+  const std::vector<std::uint8_t> bytes = checkpoint_bytes(world, fingerprint);
+  AtomicOutputFile file(path);
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file.stream()) != bytes.size()) {
+    throw OutputError("cannot write \"" + path + "\": " + std::strerror(errno));
+  }
+  file.commit();
+}
+
+// A stop asked for by a signal, once the checkpoint holds the state: status 4.
+[[noreturn]] void stop_at_checkpoint(const std::string& path, const World& world) {
+  throw StopCheckpointed("stopped by " + signal_name(stop_signal()) + " at step " + std::to_string(world.steps_taken()) +
+                         "; checkpoint \"" + path + "\" holds it (resume with --resume)");
+}
+
+// The time of cached frames [0, frames), each `every` steps apart: the world's clock
+// accumulates dt step by step, so the times are summed the same way, to the bit.
+std::vector<double> frame_times(std::uint64_t frames, std::uint64_t every, double dt) {
+  std::vector<double> times;
+  times.reserve(frames);
+  double t = 0.0;
+  for (std::uint64_t step = 0; times.size() < frames; ++step) {
+    if (step % every == 0) times.push_back(t);
+    t += dt;
+  }
+  return times;
 }
 
 // Milliseconds per step of `seconds` spent over `steps` steps.
@@ -82,7 +122,7 @@ void print_summary(std::FILE* out, const SimulateOptions& options, const World& 
 
 void simulate(const SimulateOptions& options, std::FILE* out) {
   Scene scene = load_scene(options.scene);
-  const std::uint64_t steps = options.steps.value_or(scene.steps());
+  const std::uint64_t scene_steps = scene.steps();
   if (options.dt) scene.set_dt(*options.dt);
   if (options.integrator) scene.set_integrator(name(*options.integrator));
   // Phases are timed only for the summary: their clock reads cost a little.
@@ -95,6 +135,10 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
     AtomicOutputFile::remove_abandoned_temporaries(*options.dump);
     dump_file.emplace(*options.dump);
   }
+  if (options.checkpoint) {
+    AtomicOutputFile::remove_abandoned_temporaries(*options.checkpoint);
+    AtomicOutputFile probe(*options.checkpoint);
+  }
 
   // The program owns the process, so it lets the arena have every thread asked for, even
   // beyond the core count (oversubscribed, but as requested and without TBB's warning).
@@ -102,6 +146,12 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
                                          static_cast<std::size_t>(std::max(world_options.threads,
                                                                            tbb::info::default_concurrency())));
   World world(std::move(scene), world_options);
+  std::uint64_t state_fingerprint = 0;
+  if (options.checkpoint || options.resume) state_fingerprint = fingerprint(options, world);
+  if (options.resume) restore_checkpoint(world, *options.resume, state_fingerprint);
+  // Resumed, --steps counts the steps still to run; by default the run goes to the scene's end.
+  const std::uint64_t steps =
+      options.steps.value_or(scene_steps - std::min<std::uint64_t>(scene_steps, world.steps_taken()));
   std::optional<CsvDump> dump;
   if (dump_file) dump.emplace(dump_file->stream(), *options.dump);
   const std::uint64_t every = options.dump_every.value_or(0);
@@ -109,7 +159,10 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
   std::optional<ParticleCacheWriter> cache;
   if (options.cache) cache.emplace(*options.cache, options.cache_format.value_or(CacheFormat::vdb));
   const std::uint64_t cache_every = cache_interval(options, world);
-  if (cache) cache->write(world, 0);
+  if (cache && options.resume) {
+    cache->resume(world, frame_times((world.steps_taken() + cache_every - 1) / cache_every, cache_every, world.dt()));
+  }
+  if (cache && world.steps_taken() % cache_every == 0) cache->write(world, world.steps_taken() / cache_every);
   std::optional<StabilityReport> report;
   if (options.report_every) {
     report.emplace(out, world);
@@ -118,19 +171,31 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
 
   const auto start = std::chrono::steady_clock::now();
   std::size_t faults_seen = 0;
+  const std::uint64_t checkpoint_every = options.checkpoint_every.value_or(0);
   for (std::uint64_t i = 0; i < steps; ++i) {
+    if (options.checkpoint && stop_signal() != 0) {
+      write_checkpoint(*options.checkpoint, world, state_fingerprint);
+      stop_at_checkpoint(*options.checkpoint, world);
+    }
     stop_if_requested();
     world.step();
     stop_on_fault(world, faults_seen);
     if (dump && every != 0 && world.steps_taken() % every == 0) dump->write_state(world);
     if (cache && world.steps_taken() % cache_every == 0) cache->write(world, world.steps_taken() / cache_every);
     if (report && world.steps_taken() % *options.report_every == 0) report->write(world);
+    if (checkpoint_every != 0 && world.steps_taken() % checkpoint_every == 0 && i + 1 < steps) {
+      write_checkpoint(*options.checkpoint, world, state_fingerprint);
+    }
   }
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
   if (report) report->finish(world);
 
   // The final state, unless the last periodic snapshot was it.
   if (dump && (every == 0 || world.steps_taken() % every != 0)) dump->write_state(world);
+  if (options.checkpoint) {
+    write_checkpoint(*options.checkpoint, world, state_fingerprint);
+    if (stop_signal() != 0) stop_at_checkpoint(*options.checkpoint, world);
+  }
   stop_if_requested();
   if (dump_file) dump_file->commit();
 

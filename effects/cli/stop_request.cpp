@@ -21,6 +21,8 @@ extern "C" void on_stop_signal(int signal) {
   requested.compare_exchange_strong(none, signal);
 }
 
+}  // namespace
+
 std::string signal_name(int signal) {
   switch (signal) {
     case SIGTERM: return "SIGTERM";
@@ -29,8 +31,6 @@ std::string signal_name(int signal) {
     default: return "signal " + std::to_string(signal);
   }
 }
-
-}  // namespace
 
 void install_stop_handlers() {
   for (const int signal : kStopSignals) {

@@ -6,6 +6,7 @@
 // stop ffmpeg and leave earlier outputs as they were. main() turns the unwinding into one
 // line and exit status 128 + the signal number.
 #include <stdexcept>
+#include <string>
 
 namespace plume::cli {
 
@@ -26,6 +27,16 @@ class StopRequested : public std::runtime_error {
  private:
   int signal_;
 };
+
+// Thrown by a run that, asked to stop, saved its checkpoint first (status 4): "stopped by
+// SIGTERM at step 120; checkpoint "run.ckpt" holds it (resume with --resume run.ckpt)".
+class StopCheckpointed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// "SIGTERM", "SIGINT", "SIGHUP".
+[[nodiscard]] std::string signal_name(int signal);
 
 // Throws StopRequested when a signal has asked to stop; called between frames and steps.
 void stop_if_requested();

@@ -85,6 +85,12 @@ std::string usage_text() {
          "  --cache-format F   vdb (OpenVDB points, Houdini; the default), ply (binary PLY,\n"
          "                     Blender) or vtk (VTK XML .vtp and a .pvd index, ParaView)\n"
          "  --cache-every K    steps per cached frame (default: one frame of the scene's fps)\n"
+         "  --checkpoint FILE  write the whole state after the run, and on SIGTERM, SIGINT or\n"
+         "                     SIGHUP at the next step boundary (then exit status 4)\n"
+         "  --checkpoint-every K  with --checkpoint, rewrite it every K steps too\n"
+         "  --resume FILE      continue the checkpoint FILE of the same scene and options:\n"
+         "                     --steps N more steps (default: to the scene's end); with --cache,\n"
+         "                     frames already on disk are kept\n"
          "\n"
          "render draws a scene off-screen (OSMesa point sprites) frame by frame into\n"
          "DIR/frame_0000.png, ...; with no SCENE, the built-in showcase (scenes/showcase.json).\n"
@@ -116,7 +122,9 @@ std::string usage_text() {
          "  --csv FILE         write problem,method,dt,tol,steps,rejected,f_evals,error,seconds,stable\n"
          "  --plot FILE.png    draw the work-precision diagram (error against time) with gnuplot\n"
          "\n"
-         "Exit status: 0 success, 1 runtime failure, 2 bad usage or bad input.\n";
+         "Exit status: 0 success, 1 runtime failure, 2 bad usage or bad input (a bad checkpoint\n"
+         "included), 3 a simulation the numerical guard stopped, 4 a simulation stopped by a\n"
+         "signal after writing its --checkpoint, 128 + n stopped by signal n.\n";
 }
 
 std::string version_text() { return "plume " PLUME_VERSION "\n"; }

@@ -108,6 +108,8 @@ class Effect {
   [[nodiscard]] std::uint64_t budget_limited() const noexcept { return budget_limited_; }
 
  private:
+  friend struct CheckpointAccess;  // effects/checkpoint: saves and restores the whole state
+
   void allocate();
   void emit(double dt, std::uint64_t& allowance);
   void release();

@@ -9,6 +9,8 @@ namespace plume {
 
 struct WorldAccess {
   static const WorldImpl& impl(const World& world) noexcept { return *world.impl_; }
+  // For restoring a checkpoint into a World (effects/checkpoint).
+  static WorldImpl& impl(World& world) noexcept { return *world.impl_; }
 };
 
 }  // namespace plume

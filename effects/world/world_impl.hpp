@@ -120,6 +120,8 @@ class WorldImpl {
   [[nodiscard]] std::string state_hash() const;
 
  private:
+  friend struct CheckpointAccess;  // effects/checkpoint: saves and restores the whole state
+
   // What the World keeps beside each slot's Effect.
   struct Slot {
     EffectRules rules;

@@ -52,6 +52,8 @@ plume_test_binary(plume_effects_tests
   cli/particle_cache_test.cpp
   cli/interrupted_run_test.cpp
   cli/write_failure_test.cpp
+  checkpoint/world_checkpoint_test.cpp
+  cli/checkpoint_cli_test.cpp
   scene/showcase_scene_test.cpp
   render/clip_renderer_test.cpp
   render/contact_sheet_test.cpp
@@ -61,7 +63,7 @@ plume_test_binary(plume_effects_tests
   render/renderer_test.cpp
   render/spring_surface_test.cpp
   render/surface_shading_test.cpp)
-target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals Plume::render OpenVDB::openvdb)
+target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals plume::checkpoint Plume::render OpenVDB::openvdb)
 # allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
 target_link_options(plume_effects_tests PRIVATE "LINKER:--wrap=malloc")
 # The end-to-end tests run the built program on the example scenes.

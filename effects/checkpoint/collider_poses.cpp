@@ -1,0 +1,71 @@
+#include "effects/checkpoint/collider_poses.hpp"
+
+#include <variant>
+
+#include "effects/checkpoint/checkpoint_error.hpp"
+
+namespace plume {
+namespace {
+
+void put(ByteWriter& out, const Vec3f& v) { out.floats({v.data(), 3}); }
+void get(ByteReader& in, Vec3f& v) { in.floats({v.data(), 3}); }
+
+struct SavePose {
+  ByteWriter& out;
+  void operator()(const SolidSphere& s) const { put(out, s.centre); }
+  void operator()(const SolidBox& b) const {
+    put(out, b.centre);
+    out.floats({b.rotation.data(), 9});
+  }
+  void operator()(const SolidCapsule& c) const {
+    put(out, c.a);
+    put(out, c.b);
+  }
+  void operator()(const HeightField& f) const { put(out, f.origin); }
+};
+
+struct RestorePose {
+  ByteReader& in;
+  void operator()(SolidSphere& s) const { get(in, s.centre); }
+  void operator()(SolidBox& b) const {
+    get(in, b.centre);
+    in.floats({b.rotation.data(), 9});
+  }
+  void operator()(SolidCapsule& c) const {
+    get(in, c.a);
+    get(in, c.b);
+  }
+  void operator()(HeightField& f) const { get(in, f.origin); }
+};
+
+}  // namespace
+
+void save_collider_poses(const ColliderSet& colliders, ByteWriter& out) {
+  out.u64(colliders.colliders().size());
+  for (const Collider& c : colliders.colliders()) {
+    out.u8(static_cast<std::uint8_t>(c.shape.index()));
+    std::visit(SavePose{out}, c.shape);
+    put(out, c.velocity);
+    put(out, c.angular_velocity);
+  }
+}
+
+void restore_collider_poses(ColliderSet& colliders, ByteReader& in) {
+  const std::size_t count = in.count(1);
+  if (count != colliders.colliders().size()) {
+    throw CheckpointError(std::to_string(count) + " colliders where the scene has " +
+                          std::to_string(colliders.colliders().size()) + ": not this scene's state");
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const Collider& now = colliders.colliders()[i];
+    if (in.u8() != now.shape.index()) throw CheckpointError("a collider of another shape: not this scene's state");
+    ColliderShape shape = now.shape;
+    std::visit(RestorePose{in}, shape);
+    Vec3f velocity, angular_velocity;
+    get(in, velocity);
+    get(in, angular_velocity);
+    colliders.restore_pose(i, shape, velocity, angular_velocity);
+  }
+}
+
+}  // namespace plume

@@ -1,0 +1,180 @@
+// A World saved between steps and restored into a World built afresh from the same scene
+// steps on exactly as the saved one: after N steps, a checkpoint, and M more steps, the
+// state hash equals that of N + M uninterrupted steps. Each effect type and integrator the
+// shipped scenes use is checked (emitters and sub-emitter bursts, spring meshes under
+// implicit Euler and their solver's warm start, moving colliders, an SPH fluid, forces
+// between neighbours) and a World whose effects are triggered and moved by the host; each
+// at 1 and 2 threads, and saved at one thread count and resumed at the other.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include <plume/scene.hpp>
+#include <plume/world.hpp>
+
+#include "effects/checkpoint/checkpoint.hpp"
+#include "effects/checkpoint/checkpoint_error.hpp"
+
+namespace plume {
+namespace {
+
+constexpr std::uint64_t kFingerprint = 0x5eed;
+
+struct Case {
+  const char* scene;   // under scenes/, or small_dam_break
+  std::size_t before;  // steps before the checkpoint
+  std::size_t after;   // steps after it
+};
+
+// Threads of the saving World and of the resuming one.
+struct Threads {
+  int save;
+  int resume;
+};
+
+// scenes/dam_break.json at a quarter of its particles' count per side and a shorter step:
+// the same SPH method, in milliseconds.
+constexpr const char* kSmallDamBreak = R"({
+  "fps": 60, "substeps": 4,
+  "planes": [{"point": [0, 0, 0], "normal": [0, 1, 0], "restitution": 0},
+             {"point": [0, 0, 0], "normal": [1, 0, 0], "restitution": 0},
+             {"point": [1, 0, 0], "normal": [-1, 0, 0], "restitution": 0}],
+  "effects": [{"type": "fluid", "name": "water", "block": {"min": [0, 0, 0], "max": [0.2, 0.4, 0.08]},
+               "spacing": 0.04, "sound_speed": 15, "rest_density": 1000, "viscosity": 0.001,
+               "artificial_viscosity": 0.05}]
+})";
+
+// A scene under scenes/ by file name, or kSmallDamBreak.
+World built(const std::string& scene, int threads) {
+  if (scene == "small_dam_break") return World(parse_scene(kSmallDamBreak, "small_dam_break"), {.threads = threads});
+  return World(load_scene(std::string(PLUME_SCENES_DIR) + "/" + scene), {.threads = threads});
+}
+
+void run(World& world, std::size_t steps) {
+  for (std::size_t i = 0; i < steps; ++i) world.step();
+}
+
+class WorldCheckpoint : public testing::TestWithParam<std::tuple<Case, Threads>> {};
+
+TEST_P(WorldCheckpoint, ResumedRunEqualsTheUninterruptedOne) {
+  const auto [c, threads] = GetParam();
+  World whole = built(c.scene, threads.save);
+  run(whole, c.before + c.after);
+
+  World first = built(c.scene, threads.save);
+  run(first, c.before);
+  const std::vector<std::uint8_t> bytes = checkpoint_bytes(first, kFingerprint);
+  ASSERT_GT(first.alive(), 0u) << "a checkpoint with particles in it";
+
+  World resumed = built(c.scene, threads.resume);
+  restore_checkpoint(resumed, "test.ckpt", bytes, kFingerprint);
+  EXPECT_EQ(resumed.state_hash(), first.state_hash()) << "restored as saved";
+  EXPECT_EQ(resumed.steps_taken(), first.steps_taken());
+  EXPECT_EQ(resumed.time(), first.time());
+  run(resumed, c.after);
+  EXPECT_EQ(resumed.state_hash(), whole.state_hash());
+  EXPECT_EQ(resumed.time(), whole.time());
+  EXPECT_EQ(resumed.alive(), whole.alive());
+}
+
+// Step counts that reach the interesting part of each scene: fireworks past their first
+// bursts, the cloth and jello moving under implicit Euler, the paddle sweeping, the water
+// column falling, the flock turning.
+const Case kCases[] = {
+    {"fireworks.json", 560, 100}, {"smoke.json", 90, 30},   {"fire.json", 60, 30},
+    {"snow.json", 60, 30},       {"rain.json", 20, 10},    {"cloth.json", 12, 8},
+    {"jello.json", 30, 15},      {"colliders.json", 40, 20}, {"small_dam_break", 6, 4},
+    {"flock.json", 6, 4},
+};
+
+std::string case_name(const testing::TestParamInfo<std::tuple<Case, Threads>>& info) {
+  std::string name = std::get<0>(info.param).scene;
+  name = name.substr(0, name.find('.'));
+  const Threads t = std::get<1>(info.param);
+  return name + "_" + std::to_string(t.save) + "to" + std::to_string(t.resume) + "threads";
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, WorldCheckpoint,
+                         testing::Combine(testing::ValuesIn(kCases),
+                                          testing::Values(Threads{1, 1}, Threads{2, 2}, Threads{1, 2})),
+                         case_name);
+
+// The host's part of a game: fireworks triggered now and then, one of them moved while it
+// flies, on a campfire scene.
+void play(World& world, std::size_t from, std::size_t to) {
+  for (std::size_t step = from; step < to; ++step) {
+    if (step % 40 == 5) world.trigger("fireworks", {static_cast<float>(step % 7) - 3.0f, 0.0f, 0.0f});
+    if (step % 60 == 30) world.trigger("smoke", {1.0f, 0.0f, 0.0f}, {.velocity = {0.5f, 0.0f, 0.0f}, .rate_scale = 0.5});
+    if (step == 70) {
+      for (std::size_t s = 0; s < world.slot_count(); ++s) {
+        const EffectStats stats = world.slot_stats(s);
+        if (stats.name == "fireworks" && stats.handle) world.move(stats.handle, {2.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f});
+      }
+    }
+    world.step();
+  }
+}
+
+class TriggeredCheckpoint : public testing::TestWithParam<Threads> {};
+
+TEST_P(TriggeredCheckpoint, ATriggeredAndMovedWorldResumesAsItWould) {
+  const Threads threads = GetParam();
+  constexpr std::size_t kBefore = 130, kAfter = 90;
+  World whole = built("fire.json", threads.save);
+  play(whole, 0, kBefore + kAfter);
+
+  World first = built("fire.json", threads.save);
+  play(first, 0, kBefore);
+  const std::vector<std::uint8_t> bytes = checkpoint_bytes(first, kFingerprint);
+
+  std::size_t triggered_alive = 0;
+  for (std::size_t s = 1; s < first.slot_count(); ++s) triggered_alive += first.slot_stats(s).alive;
+  ASSERT_GT(triggered_alive, 0u) << "triggered effects running at the checkpoint";
+
+  World resumed = built("fire.json", threads.resume);
+  restore_checkpoint(resumed, "test.ckpt", bytes, kFingerprint);
+  ASSERT_EQ(resumed.slot_count(), first.slot_count()) << "the triggered effects' instances built again";
+  play(resumed, kBefore, kBefore + kAfter);
+  EXPECT_EQ(resumed.state_hash(), whole.state_hash());
+  for (std::size_t s = 0; s < whole.slot_count(); ++s) {
+    EXPECT_EQ(resumed.slot_stats(s).handle, whole.slot_stats(s).handle) << "slot " << s << ": same generation";
+    EXPECT_EQ(resumed.slot_stats(s).spawned, whole.slot_stats(s).spawned) << "slot " << s;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, TriggeredCheckpoint, testing::Values(Threads{1, 1}, Threads{2, 2}, Threads{2, 1}),
+                         [](const testing::TestParamInfo<Threads>& info) {
+                           return std::to_string(info.param.save) + "to" + std::to_string(info.param.resume) + "threads";
+                         });
+
+// The advance() clock: time owed between frames is part of the state.
+TEST(WorldCheckpointClock, PendingTimeIsKept) {
+  World whole = built("smoke.json", 1);
+  for (int frame = 0; frame < 30; ++frame) whole.advance(1.0 / 70.0);
+  World first = built("smoke.json", 1);
+  for (int frame = 0; frame < 17; ++frame) first.advance(1.0 / 70.0);
+  World resumed = built("smoke.json", 1);
+  restore_checkpoint(resumed, "test.ckpt", checkpoint_bytes(first, kFingerprint), kFingerprint);
+  EXPECT_EQ(resumed.interpolation(), first.interpolation());
+  for (int frame = 17; frame < 30; ++frame) resumed.advance(1.0 / 70.0);
+  EXPECT_EQ(resumed.state_hash(), whole.state_hash());
+  EXPECT_EQ(resumed.steps_taken(), whole.steps_taken());
+}
+
+// A checkpoint of one scene does not restore into another, even under the right fingerprint.
+TEST(WorldCheckpointMismatch, AnotherScenesStateIsRefused) {
+  World smoke = built("smoke.json", 1);
+  run(smoke, 10);
+  World fire = built("fire.json", 1);
+  try {
+    restore_checkpoint(fire, "smoke.ckpt", checkpoint_bytes(smoke, kFingerprint), kFingerprint);
+    FAIL() << "restored";
+  } catch (const CheckpointError& error) {
+    EXPECT_NE(std::string(error.what()).find("smoke.ckpt"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("not this scene's state"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace plume
