@@ -10,15 +10,24 @@
 
 namespace plume {
 
-std::uint64_t scene_fingerprint(std::string_view scene_text, double dt, std::string_view integrator) {
+namespace {
+
+// h carried on over the eight bytes of `bits`, least significant first.
+std::uint64_t fnv1a_bits(std::uint64_t bits, std::uint64_t h) {
+  std::array<std::uint8_t, 8> little_endian{};
+  for (std::size_t i = 0; i < little_endian.size(); ++i) little_endian[i] = static_cast<std::uint8_t>(bits >> (8 * i));
+  return fnv1a(little_endian, h);
+}
+
+}  // namespace
+
+std::uint64_t scene_fingerprint(std::string_view scene_text, double dt, std::string_view integrator,
+                                std::uint64_t seed) {
   nlohmann::json scene = nlohmann::json::parse(scene_text, nullptr, false, true);
   if (scene.is_discarded()) throw CheckpointError("the scene is not JSON: it has no checkpoint fingerprint");
   if (scene.is_object()) scene.erase("threads");
   std::uint64_t h = fnv1a(scene.dump());
-  const auto dt_bits = std::bit_cast<std::uint64_t>(dt);
-  std::array<std::uint8_t, 8> little_endian{};
-  for (std::size_t i = 0; i < little_endian.size(); ++i) little_endian[i] = static_cast<std::uint8_t>(dt_bits >> (8 * i));
-  return fnv1a(integrator, fnv1a(little_endian, h));
+  return fnv1a_bits(seed, fnv1a(integrator, fnv1a_bits(std::bit_cast<std::uint64_t>(dt), h)));
 }
 
 }  // namespace plume

@@ -8,8 +8,10 @@ add_executable(plume
   arguments.cpp
   atomic_output_file.cpp
   check_command.cpp
+  checkpoint_output.cpp
   csv_dump.cpp
   effects_command.cpp
+  frame_range.cpp
   option_values.cpp
   particle_cache_writer.cpp
   render_arguments.cpp

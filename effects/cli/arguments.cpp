@@ -32,12 +32,6 @@ Integrator integrator_value(std::string_view /*option*/, std::string_view text) 
 
 using Option = OptionSpec<SimulateOptions>;
 
-// A file name option's value: not empty.
-std::string file_value(std::string_view option, std::string_view text) {
-  if (text.empty()) throw UsageError(std::string(option) + ": expected a file name");
-  return std::string(text);
-}
-
 constexpr std::array<Option, 14> kSimulateOptions = {{
     {"--steps", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.steps = unsigned_value(n, v); }},
     {"--threads", true, [](SimulateOptions& o, std::string_view n, std::string_view v) { o.threads = threads_value(n, v); }},

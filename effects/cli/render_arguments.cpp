@@ -39,7 +39,7 @@ void size_value(RenderOptions& o, std::string_view option, std::string_view text
 
 using Option = OptionSpec<RenderOptions>;
 
-constexpr std::array<Option, 11> kOptions = {{
+constexpr std::array<Option, 14> kOptions = {{
     {"--out", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.out = file_value(n, v); }},
     {"--frames", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.frames = frames_value(n, v); }},
     {"--duration", true,
@@ -58,6 +58,11 @@ constexpr std::array<Option, 11> kOptions = {{
      }},
     {"--force", false, [](RenderOptions& o, std::string_view, std::string_view) { o.force = true; }},
     {"--springs", false, [](RenderOptions& o, std::string_view, std::string_view) { o.spring_lines = true; }},
+    {"--frame-range", true,
+     [](RenderOptions& o, std::string_view n, std::string_view v) { o.frame_range = parse_frame_range(n, v); }},
+    {"--resume", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.resume = file_value(n, v); }},
+    {"--checkpoint", true,
+     [](RenderOptions& o, std::string_view n, std::string_view v) { o.checkpoint = file_value(n, v); }},
 }};
 
 }  // namespace
@@ -70,6 +75,9 @@ std::optional<RenderOptions> parse_render_arguments(std::span<const std::string_
   });
   if (!read) return std::nullopt;
   if (options.frames && options.duration) throw UsageError("give --frames or --duration, not both");
+  if (options.frame_range && (options.video || options.contact_sheet)) {
+    throw UsageError("--frame-range renders PNG frames only: --video and --contact-sheet need the whole clip");
+  }
   return options;
 }
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "effects/cli/frame_range.hpp"
+
 namespace plume::cli {
 
 // The most frames one render may have, however they are asked for (--frames, --duration,
@@ -28,6 +30,9 @@ struct RenderOptions {
   std::optional<std::uint64_t> seed;         // else the scene's
   bool force = false;                        // overwrite existing frames and files
   bool spring_lines = false;                 // springs drawn as lines over cloth and jello
+  std::optional<FrameRange> frame_range;     // only these frames of the clip
+  std::optional<std::string> resume;         // a checkpoint at a frame boundary to start from
+  std::optional<std::string> checkpoint;     // the state after the last frame rendered
 };
 
 // `args` follow the word "render". Returns nothing for --help.

@@ -18,7 +18,9 @@
 
 #include <plume/world.hpp>
 
+#include "effects/checkpoint/checkpoint.hpp"
 #include "effects/cli/atomic_output_file.hpp"
+#include "effects/cli/checkpoint_output.hpp"
 #include "effects/cli/render_progress.hpp"
 #include "effects/cli/simulation_fault.hpp"
 #include "effects/cli/staging_folder.hpp"
@@ -32,6 +34,7 @@
 #include "effects/render/video_encoder.hpp"
 #include "effects/scene/scene_data.hpp"
 #include "effects/scene/showcase_scene.hpp"
+#include "effects/scene/text_file.hpp"
 
 namespace plume::cli {
 namespace {
@@ -109,8 +112,29 @@ struct Totals {
   std::size_t last_particles = 0;
 };
 
-void print_summary(std::FILE* out, const RenderOptions& options, const FrameNames& names, std::uint64_t frames,
+// The frames of `range`, and the last of them.
+std::uint64_t frames_in(const FrameRange& range) { return (range.last - range.first) / range.every + 1; }
+std::uint64_t last_in(const FrameRange& range) { return range.first + (frames_in(range) - 1) * range.every; }
+
+// The frames a World restored from `file` has simulated: its host time (the steps' time and
+// the time owed) over the frame's, a whole number for a checkpoint written at the end of a
+// frame (plume render --checkpoint; plume simulate --checkpoint at a step that ends one).
+std::uint64_t frames_done(const World& world, double fps, const std::string& file) {
+  const double frames = (world.time() + world.interpolation() * world.dt()) * fps;
+  const double whole = std::round(frames);
+  if (!(std::abs(frames - whole) < 1e-6)) {
+    char at[64];
+    std::snprintf(at, sizeof at, "%.6g", frames);
+    throw UsageError("--resume: checkpoint \"" + file + "\" is at frame " + at +
+                     " of this render, not at the end of a frame (at " + std::to_string(world.steps_taken()) +
+                     " steps)");
+  }
+  return static_cast<std::uint64_t>(whole);
+}
+
+void print_summary(std::FILE* out, const RenderOptions& options, const FrameNames& names, const FrameRange& range,
                    double fps, const Totals& totals, double wall, int threads) {
+  const std::uint64_t frames = frames_in(range);
   const auto per_frame = [frames](double seconds) { return 1e3 * seconds / static_cast<double>(frames); };
   std::fprintf(out, "scene      %s\n", options.scene ? options.scene->c_str() : "showcase (built in)");
   std::fprintf(out, "frames     %llu of %dx%d at %.6g fps: %.6g s of scene time\n",
@@ -123,8 +147,8 @@ void print_summary(std::FILE* out, const RenderOptions& options, const FrameName
   std::fprintf(out, "png        %.2f ms per frame, compressed and written beside the drawing\n",
                per_frame(totals.png));
   std::fprintf(out, "wall       %.2f s on %d threads\n", wall, threads);
-  std::fprintf(out, "output     %s", names(0).string().c_str());
-  if (frames > 1) std::fprintf(out, " ... %s", names(frames - 1).string().c_str());
+  std::fprintf(out, "output     %s", names(range.first).string().c_str());
+  if (frames > 1) std::fprintf(out, " ... %s", names(last_in(range)).string().c_str());
   std::fprintf(out, "\n");
   if (options.video) std::fprintf(out, "video      %s\n", options.video->c_str());
   if (options.contact_sheet) std::fprintf(out, "contact    %s\n", options.contact_sheet->c_str());
@@ -135,13 +159,24 @@ void print_summary(std::FILE* out, const RenderOptions& options, const FrameName
 void render(const RenderOptions& options, std::FILE* out) {
   Scene scene = options.scene ? load_scene(*options.scene) : showcase_scene();
   if (options.seed) scene.set_seed(*options.seed);
+  const std::uint64_t seed = scene.seed();
   const double fps = options.fps.value_or(scene.fps());
   const std::uint64_t frames = frame_count(options, scene, fps);
   const int threads = options.threads.value_or(scene.threads());
+  // The frames drawn: all, or those of --frame-range, numbered as in the whole clip.
+  const FrameRange range = options.frame_range.value_or(FrameRange{0, frames - 1, 1});
+  if (range.last >= frames) {
+    throw UsageError("--frame-range: frame " + std::to_string(range.last) + " is past the clip's last, frame " +
+                     std::to_string(frames - 1) + " (--frames or --duration makes the clip longer)");
+  }
 
   // Every output is checked before any work, so a refusal costs nothing and writes nothing.
   const FrameNames names(options.out, frames);
-  for (std::uint64_t i = 0; i < frames; ++i) refuse_existing(names(i), options.force);
+  for (std::uint64_t i = range.first; i <= range.last; i += range.every) refuse_existing(names(i), options.force);
+  if (options.checkpoint) {
+    AtomicOutputFile::remove_abandoned_temporaries(*options.checkpoint);
+    AtomicOutputFile probe(*options.checkpoint);
+  }
   if (options.video) refuse_existing(*options.video, options.force);
   if (options.contact_sheet) refuse_existing(*options.contact_sheet, options.force);
   if (options.video) AtomicOutputFile::remove_abandoned_temporaries(*options.video);
@@ -172,21 +207,39 @@ void render(const RenderOptions& options, std::FILE* out) {
   const double frame_dt = 1.0 / fps;
   const auto steps_per_frame = static_cast<int>(std::min(1e6, std::ceil(frame_dt / scene.dt()))) + 1;
   World world(std::move(scene), {.threads = threads, .max_steps_per_advance = steps_per_frame});
+  std::uint64_t state_fingerprint = 0;
+  if (options.resume || options.checkpoint) {
+    const std::string text =
+        options.scene ? read_text_file(*options.scene, "scene") : std::string(showcase_scene_text());
+    state_fingerprint = run_fingerprint(text, world, seed);
+  }
+  // Frames before the range are simulated, not drawn; a checkpoint skips those it holds.
+  std::uint64_t first_frame = 0;
+  if (options.resume) {
+    restore_checkpoint(world, *options.resume, state_fingerprint);
+    first_frame = frames_done(world, fps, *options.resume);
+    if (first_frame > range.first) {
+      throw UsageError("--resume: checkpoint \"" + *options.resume + "\" ends frame " + std::to_string(first_frame - 1) +
+                       ", past the first frame to render, " + std::to_string(range.first));
+    }
+  }
 
   // Declared after the staging folder, so its jobs end before the folder is cleaned up.
   const int pipeline_threads = threads == 0 ? tbb::info::default_concurrency() : threads;
   FramePipeline pipeline(threads, kFramesInFlightPerThread * static_cast<std::size_t>(pipeline_threads));
 
-  RenderProgress progress(out, frames, isatty(fileno(out)) != 0);
+  RenderProgress progress(out, frames_in(range), isatty(fileno(out)) != 0);
   Totals totals;
   const auto start = Clock::now();
   std::size_t faults_seen = 0;
-  for (std::uint64_t i = 0; i < frames; ++i) {
+  std::uint64_t drawn = 0;
+  for (std::uint64_t i = first_frame; i <= range.last; ++i) {
     stop_if_requested();
     auto t = Clock::now();
     world.advance(frame_dt);
     stop_on_fault(world, faults_seen);
     totals.simulate += seconds_since(t);
+    if (!range.contains(i)) continue;
     totals.last_particles = world.alive();
     totals.peak_particles = std::max(totals.peak_particles, totals.last_particles);
 
@@ -204,7 +257,7 @@ void render(const RenderOptions& options, std::FILE* out) {
       frame_file.commit();
     });
     totals.write += seconds_since(t);
-    progress.update(i + 1, seconds_since(start));
+    progress.update(++drawn, seconds_since(start));
   }
   pipeline.finish();
   totals.png = pipeline.job_seconds();
@@ -214,10 +267,11 @@ void render(const RenderOptions& options, std::FILE* out) {
   if (sheet) write_png(sheet_file->stream(), sheet->image(), *options.contact_sheet);
   // The last chance to stop: from here on the outputs appear.
   stop_if_requested();
-  for (std::uint64_t i = 0; i < frames; ++i) staging.publish(names.file_name(i));
+  if (options.checkpoint) write_checkpoint(*options.checkpoint, world, state_fingerprint);
+  for (std::uint64_t i = range.first; i <= range.last; i += range.every) staging.publish(names.file_name(i));
   if (video_file) video_file->commit();
   if (sheet_file) sheet_file->commit();
-  print_summary(out, options, names, frames, fps, totals, seconds_since(start), arena.max_concurrency());
+  print_summary(out, options, names, range, fps, totals, seconds_since(start), arena.max_concurrency());
 }
 
 }  // namespace plume::cli

@@ -4,9 +4,7 @@
 #include <tbb/info.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <vector>
 #include <chrono>
 #include <memory>
@@ -16,8 +14,8 @@
 #include <plume/world.hpp>
 
 #include "effects/checkpoint/checkpoint.hpp"
-#include "effects/checkpoint/scene_fingerprint.hpp"
 #include "effects/cli/atomic_output_file.hpp"
+#include "effects/cli/checkpoint_output.hpp"
 #include "effects/cli/csv_dump.hpp"
 #include "effects/cli/particle_cache_writer.hpp"
 #include "effects/cli/report_format.hpp"
@@ -33,21 +31,6 @@ namespace {
 std::uint64_t cache_interval(const SimulateOptions& options, const World& world) {
   if (options.cache_every) return *options.cache_every;
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / (world.fps() * world.dt()))));
-}
-
-// The scene and step the run's state belongs to (scene_fingerprint.hpp).
-std::uint64_t fingerprint(const SimulateOptions& options, const World& world) {
-  return scene_fingerprint(read_text_file(options.scene, "scene"), world.dt(), world.integrator());
-}
-
-// Writes the checkpoint whole under its name, or not at all (AtomicOutputFile).
-void write_checkpoint(const std::string& path, const World& world, std::uint64_t fingerprint) {
-  const std::vector<std::uint8_t> bytes = checkpoint_bytes(world, fingerprint);
-  AtomicOutputFile file(path);
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file.stream()) != bytes.size()) {
-    throw OutputError("cannot write \"" + path + "\": " + std::strerror(errno));
-  }
-  file.commit();
 }
 
 // A stop asked for by a signal, once the checkpoint holds the state: status 4.
@@ -123,6 +106,7 @@ void print_summary(std::FILE* out, const SimulateOptions& options, const World& 
 void simulate(const SimulateOptions& options, std::FILE* out) {
   Scene scene = load_scene(options.scene);
   const std::uint64_t scene_steps = scene.steps();
+  const std::uint64_t seed = scene.seed();
   if (options.dt) scene.set_dt(*options.dt);
   if (options.integrator) scene.set_integrator(name(*options.integrator));
   // Phases are timed only for the summary: their clock reads cost a little.
@@ -147,7 +131,9 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
                                                                            tbb::info::default_concurrency())));
   World world(std::move(scene), world_options);
   std::uint64_t state_fingerprint = 0;
-  if (options.checkpoint || options.resume) state_fingerprint = fingerprint(options, world);
+  if (options.checkpoint || options.resume) {
+    state_fingerprint = run_fingerprint(read_text_file(options.scene, "scene"), world, seed);
+  }
   if (options.resume) restore_checkpoint(world, *options.resume, state_fingerprint);
   // Resumed, --steps counts the steps still to run; by default the run goes to the scene's end.
   const std::uint64_t steps =
