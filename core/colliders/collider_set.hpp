@@ -35,6 +35,9 @@ class ColliderSet {
   // effect's blueprint), where a collider is placed is where it starts, not a motion.
   void settle() noexcept;
 
+  // Sets collider i's shape (its pose) and motion as a checkpoint held them, between steps.
+  void restore_pose(std::size_t i, const ColliderShape& shape, const Vec3f& velocity, const Vec3f& angular_velocity);
+
   // Moves the kinematic colliders through a step of h seconds, before the step.
   void advance(float h);
 

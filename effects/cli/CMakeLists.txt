@@ -8,6 +8,7 @@ add_executable(plume
   arguments.cpp
   atomic_output_file.cpp
   check_command.cpp
+  checkpoint_output.cpp
   csv_dump.cpp
   effects_command.cpp
   frame_range.cpp
@@ -24,6 +25,6 @@ add_executable(plume
   stability_report.cpp
   usage.cpp
   work_precision_plot.cpp)
-target_link_libraries(plume PRIVATE Plume::render plume::accuracy plume::cache plume::engine_internals)
+target_link_libraries(plume PRIVATE Plume::render plume::accuracy plume::cache plume::checkpoint plume::engine_internals)
 target_compile_definitions(plume PRIVATE PLUME_VERSION="${PROJECT_VERSION}")
 set_target_properties(plume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -9,19 +9,22 @@
 namespace plume::cli {
 
 FrameRange parse_frame_range(std::string_view option, std::string_view text) {
-  const auto refuse = [&](const std::string& why) {
-    throw UsageError(std::string(option) + ": " + why + ", got " + quoted(text));
+  const auto refuse = [&](const std::string& what) {
+    throw UsageError(std::string(option) + ": " + what + ", got " + quoted(text));
   };
-  const std::size_t by = text.find('x');
-  const std::string_view span = text.substr(0, by);
-  const std::size_t dash = span.find('-');
-  const auto first = to_unsigned(span.substr(0, dash));
-  const auto last = dash == std::string_view::npos ? first : to_unsigned(span.substr(dash + 1));
-  const auto step = by == std::string_view::npos ? std::optional<std::uint64_t>(1) : to_unsigned(text.substr(by + 1));
-  if (!first || !last || !step) refuse("expected frames A-B, A-BxS or A (whole numbers, frame 0 first)");
+  // A-B, then xS if given.
+  const std::size_t dash = text.find('-');
+  if (dash == std::string_view::npos) refuse("expected frames A-B or A-BxS (A to B, every S-th)");
+  const std::string_view rest = text.substr(dash + 1);
+  const std::size_t times = rest.find('x');
+  const std::optional<std::uint64_t> first = to_unsigned(text.substr(0, dash));
+  const std::optional<std::uint64_t> last = to_unsigned(rest.substr(0, times));
+  std::optional<std::uint64_t> every = 1;
+  if (times != std::string_view::npos) every = to_unsigned(rest.substr(times + 1));
+  if (!first || !last || !every) refuse("expected frames A-B or A-BxS (A to B, every S-th)");
   if (*last < *first) refuse("the last frame comes before the first");
-  if (*step == 0) refuse("the stride S of A-BxS must be at least 1");
-  return FrameRange{.first = *first, .last = *last, .step = *step};
+  if (*every == 0) refuse("a step of 0 frames");
+  return {*first, *last, *every};
 }
 
 }  // namespace plume::cli
