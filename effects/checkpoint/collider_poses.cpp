@@ -22,6 +22,11 @@ struct SavePose {
     put(out, c.b);
   }
   void operator()(const HeightField& f) const { put(out, f.origin); }
+  // The lattice is the scene's (read from its file); only where it stands and how it turns moves.
+  void operator()(const LevelSet& l) const {
+    put(out, l.centre);
+    out.floats({l.rotation.data(), 9});
+  }
 };
 
 struct RestorePose {
@@ -36,6 +41,10 @@ struct RestorePose {
     get(in, c.b);
   }
   void operator()(HeightField& f) const { get(in, f.origin); }
+  void operator()(LevelSet& l) const {
+    get(in, l.centre);
+    in.floats({l.rotation.data(), 9});
+  }
 };
 
 }  // namespace

@@ -1,17 +1,38 @@
 // An Effect's state in a checkpoint (checkpoint_access.hpp says what is kept).
 #include <string>
+#include <vector>
 
 #include "effects/checkpoint/checkpoint_access.hpp"
 #include "effects/checkpoint/checkpoint_error.hpp"
 #include "effects/checkpoint/collider_poses.hpp"
 #include "effects/checkpoint/pool_state.hpp"
 #include "effects/world/effect.hpp"
+#include "systems/spring_history.hpp"
 
 namespace plume {
 namespace {
 
 void put(ByteWriter& out, const Vec3f& v) { out.floats({v.data(), 3}); }
 void get(ByteReader& in, Vec3f& v) { in.floats({v.data(), 3}); }
+
+// BDF2's state one step back (spring meshes): its step and six columns by particle index.
+void save_history(const SpringHistory& history, ByteWriter& out) {
+  out.f64(history.step);
+  out.u64(history.x.size());
+  for (const std::vector<float>* c : {&history.x, &history.y, &history.z, &history.vx, &history.vy, &history.vz}) {
+    out.floats(*c);
+  }
+}
+
+void restore_history(SpringHistory& history, std::size_t capacity, ByteReader& in) {
+  history.step = in.f64();
+  const std::size_t particles = in.count(6 * sizeof(float));
+  if (particles > capacity) throw CheckpointError("a BDF2 history longer than its pool (damaged)");
+  history.resize(particles);
+  for (std::vector<float>* c : {&history.x, &history.y, &history.z, &history.vx, &history.vy, &history.vz}) {
+    in.floats(*c);
+  }
+}
 
 void save_system(const ParticleSystem& system, ByteWriter& out) {
   out.f64(system.time());
@@ -20,6 +41,7 @@ void save_system(const ParticleSystem& system, ByteWriter& out) {
   const std::span<const double> warm = system.implicit_warm_start();
   out.u64(warm.size());
   out.doubles(warm);
+  save_history(system.spring_history(), out);
   save_collider_poses(system.model().colliders, out);
 }
 
@@ -33,6 +55,7 @@ void restore_system(ParticleSystem& system, ByteReader& in) {
   if (!system.restore_implicit_warm_start(warm)) {
     throw CheckpointError("an implicit solver's warm start that does not fit the pool: not this scene's state");
   }
+  restore_history(system.spring_history(), system.pool().capacity(), in);
   restore_collider_poses(system.colliders(), in);
 }
 

@@ -25,6 +25,7 @@ struct Case {
   const char* scene;   // under scenes/, or small_dam_break
   std::size_t before;  // steps before the checkpoint
   std::size_t after;   // steps after it
+  const char* integrator = nullptr;  // else the scene's
 };
 
 // Threads of the saving World and of the resuming one.
@@ -46,10 +47,14 @@ constexpr const char* kSmallDamBreak = R"({
 })";
 
 // A scene under scenes/ by file name, or kSmallDamBreak.
-World built(const std::string& scene, int threads) {
+World built(const Case& c, int threads) {
+  const std::string scene = c.scene;
   if (scene == "small_dam_break") return World(parse_scene(kSmallDamBreak, "small_dam_break"), {.threads = threads});
-  return World(load_scene(std::string(PLUME_SCENES_DIR) + "/" + scene), {.threads = threads});
+  Scene loaded = load_scene(std::string(PLUME_SCENES_DIR) + "/" + scene);
+  if (c.integrator != nullptr) loaded.set_integrator(c.integrator);
+  return World(std::move(loaded), {.threads = threads});
 }
+World built(const char* scene, int threads) { return built(Case{scene, 0, 0}, threads); }
 
 void run(World& world, std::size_t steps) {
   for (std::size_t i = 0; i < steps; ++i) world.step();
@@ -59,15 +64,15 @@ class WorldCheckpoint : public testing::TestWithParam<std::tuple<Case, Threads>>
 
 TEST_P(WorldCheckpoint, ResumedRunEqualsTheUninterruptedOne) {
   const auto [c, threads] = GetParam();
-  World whole = built(c.scene, threads.save);
+  World whole = built(c, threads.save);
   run(whole, c.before + c.after);
 
-  World first = built(c.scene, threads.save);
+  World first = built(c, threads.save);
   run(first, c.before);
   const std::vector<std::uint8_t> bytes = checkpoint_bytes(first, kFingerprint);
   ASSERT_GT(first.alive(), 0u) << "a checkpoint with particles in it";
 
-  World resumed = built(c.scene, threads.resume);
+  World resumed = built(c, threads.resume);
   restore_checkpoint(resumed, "test.ckpt", bytes, kFingerprint);
   EXPECT_EQ(resumed.state_hash(), first.state_hash()) << "restored as saved";
   EXPECT_EQ(resumed.steps_taken(), first.steps_taken());
@@ -79,18 +84,20 @@ TEST_P(WorldCheckpoint, ResumedRunEqualsTheUninterruptedOne) {
 }
 
 // Step counts that reach the interesting part of each scene: fireworks past their first
-// bursts, the cloth and jello moving under implicit Euler, the paddle sweeping, the water
-// column falling, the flock turning.
+// bursts, the cloth and jello moving under implicit Euler and under BDF2 (whose state one
+// step back is kept), the paddle sweeping, the water column falling, the flock turning.
 const Case kCases[] = {
     {"fireworks.json", 560, 100}, {"smoke.json", 90, 30},   {"fire.json", 60, 30},
     {"snow.json", 60, 30},       {"rain.json", 20, 10},    {"cloth.json", 12, 8},
     {"jello.json", 16, 8},      {"colliders.json", 30, 15}, {"small_dam_break", 6, 4},
-    {"flock.json", 6, 4},
+    {"flock.json", 6, 4},        {"cloth.json", 12, 8, "bdf2"}, {"jello.json", 16, 8, "bdf2"},
 };
 
 std::string case_name(const testing::TestParamInfo<std::tuple<Case, Threads>>& info) {
-  std::string name = std::get<0>(info.param).scene;
+  const Case& c = std::get<0>(info.param);
+  std::string name = c.scene;
   name = name.substr(0, name.find('.'));
+  if (c.integrator != nullptr) name += std::string("_") + c.integrator;
   const Threads t = std::get<1>(info.param);
   return name + "_" + std::to_string(t.save) + "to" + std::to_string(t.resume) + "threads";
 }
