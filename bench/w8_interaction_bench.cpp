@@ -1,7 +1,12 @@
 // W8 interaction: the cost of particles that feel their neighbours.
 //   W8/neighbour_grid/N/threads:T  build the grid over N particles and visit every pair within
 //                                  r (about 30 neighbours each), each particle summing a kernel
-//                                  over its neighbours into its own slot: one interaction pass.
+//                                  over its neighbours into its own slot: one interaction pass,
+//                                  as systems/interaction_step runs it: cells ordered by serial,
+//                                  the particles permuted into the grid's order every
+//                                  InteractionStep::kReorderEvery passes (the first included).
+//   W8/neighbour_grid_unordered/N  the same pass over the particles in their spawn order (random
+//                                  in space), never permuted: what the reordering buys.
 //   W8/brute_force/N               the same sums by testing all N^2 pairs, the reference the
 //                                  grid replaces, at sizes it can still afford.
 //   W8/fluid/N                     one SPH substep (grid, density, acceleration, advance) of N
@@ -16,6 +21,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <numbers>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "bench/bench_arena.hpp"
@@ -23,6 +30,7 @@
 #include "core/parallel.hpp"
 #include "core/random.hpp"
 #include "systems/fluid/sph_fluid.hpp"
+#include "systems/interaction_step.hpp"
 
 namespace plume::bench {
 namespace {
@@ -33,16 +41,33 @@ constexpr double kNeighbours = 30.0;
 // N particles uniform in a cube sized so that a ball of radius r holds kNeighbours of them.
 struct Cloud {
   std::vector<float> x, y, z;
-  explicit Cloud(std::size_t n) : x(n), y(n), z(n) {
+  std::vector<std::uint64_t> serial;
+  explicit Cloud(std::size_t n) : x(n), y(n), z(n), serial(n) {
     const double ball = 4.0 / 3.0 * std::numbers::pi * kRadius * kRadius * kRadius;
     const auto side = static_cast<float>(std::cbrt(static_cast<double>(n) * ball / kNeighbours));
     for (std::size_t i = 0; i < n; ++i) {
       x[i] = random_range(8, i, 0, 0.0f, side);
       y[i] = random_range(8, i, 1, 0.0f, side);
       z[i] = random_range(8, i, 2, 0.0f, side);
+      serial[i] = i;
     }
   }
-  [[nodiscard]] PositionColumns columns() const { return {x.size(), x.data(), y.data(), z.data()}; }
+  [[nodiscard]] PositionColumns columns() const { return {x.size(), x.data(), y.data(), z.data(), serial.data()}; }
+  // What ParticlePool::permute does to a pool: particle order[k] moves to k.
+  void permute(std::span<const std::uint32_t> order, Cloud& scratch) {
+    parallel_blocks(x.size(), kStreamGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t k = b; k < e; ++k) {
+        scratch.x[k] = x[order[k]];
+        scratch.y[k] = y[order[k]];
+        scratch.z[k] = z[order[k]];
+        scratch.serial[k] = serial[order[k]];
+      }
+    });
+    std::swap(x, scratch.x);
+    std::swap(y, scratch.y);
+    std::swap(z, scratch.z);
+    std::swap(serial, scratch.serial);
+  }
 };
 
 // What each visit adds: a smooth kernel (r^2 - d^2)^2, as a density sum would.
@@ -57,15 +82,20 @@ void set_pair_counters(benchmark::State& state, const std::vector<float>& count,
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
 }
 
-void w8_neighbour_grid(benchmark::State& state) {
+void w8_neighbour_grid(benchmark::State& state, bool reorder) {
   const auto n = static_cast<std::size_t>(state.range(0));
   tbb::task_arena arena(static_cast<int>(state.range(1)));
-  const Cloud cloud(n);
+  Cloud cloud(n), scratch(n);
   NeighbourGrid grid;
   grid.reserve(n);
   std::vector<float> sum(n), count(n);
+  unsigned passes = 0;
   const auto pass = [&] {
     grid.build(cloud.columns(), kRadius);
+    if (reorder && passes++ % InteractionStep::kReorderEvery == 0) {
+      cloud.permute(grid.order(), scratch);
+      grid.follow_permuted_pool();
+    }
     grid.for_each_particle([&](std::size_t i, std::size_t slot) {
       float s = 0.0f, c = 0.0f;
       grid.for_each_neighbour(slot, [&](std::size_t, float, float, float, float r2) {
@@ -142,13 +172,18 @@ void w8_fluid(benchmark::State& state) {
 
 void register_w8() {
   const int all = tbb::info::default_concurrency();
-  auto* grid = benchmark::RegisterBenchmark("W8/neighbour_grid", w8_neighbour_grid);
+  auto* grid = benchmark::RegisterBenchmark("W8/neighbour_grid", w8_neighbour_grid, true);
   grid->ArgNames({"", "threads"});
   for (std::int64_t n : {10'000, 1'000'000}) {
     grid->Args({n, 1});
     if (all > 1) grid->Args({n, all});
   }
   grid->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("W8/neighbour_grid_unordered", w8_neighbour_grid, false)
+      ->ArgNames({"", "threads"})
+      ->Args({1'000'000, 1})
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("W8/brute_force", w8_brute_force)
       ->Arg(2'000)
       ->Arg(10'000)

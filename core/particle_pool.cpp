@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <utility>
+
+#include "core/parallel.hpp"
 
 namespace plume {
 namespace {
@@ -91,6 +94,22 @@ std::size_t ParticlePool::compact() noexcept {
   const std::size_t removed = alive_ - end;
   alive_ = end;
   return removed;
+}
+
+// Each column is gathered into the scratch, which then takes the column's place: one pass
+// a column, in parallel blocks that each write their own range.
+void ParticlePool::permute(std::span<const std::uint32_t> order, AlignedBuffer<float>& scratch,
+                           AlignedBuffer<std::uint64_t>& serial_scratch) {
+  const auto gather = [&](auto& column, auto& into) {
+    parallel_blocks(alive_, kStreamGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t k = b; k < e; ++k) into[k] = column[order[k]];
+    });
+    std::swap(column, into);
+  };
+  for (auto& column : columns_) {
+    if (!column.empty()) gather(column, scratch);
+  }
+  gather(serial_, serial_scratch);
 }
 
 std::size_t ParticlePool::bytes() const noexcept {

@@ -94,6 +94,14 @@ class ParticlePool {
   // Returns how many were removed.
   std::size_t compact() noexcept;
 
+  // Reorders the live particles: the particle at order[k] moves to index k, in every column
+  // and its serial with it. `order` is a permutation of [0, alive()); no particle may be
+  // marked. The scratch buffers (capacity() long) are swapped in for the columns, so nothing
+  // allocates; they come back holding stale values. For locality: a neighbour grid's order
+  // puts particles that meet next to each other (systems/interaction_step.hpp).
+  void permute(std::span<const std::uint32_t> order, AlignedBuffer<float>& scratch,
+               AlignedBuffer<std::uint64_t>& serial_scratch);
+
   [[nodiscard]] std::uint64_t next_serial() const noexcept { return next_serial_; }
   [[nodiscard]] std::uint64_t overflowed() const noexcept { return overflowed_; }
   // Bytes held by the columns: what this pool costs in memory.

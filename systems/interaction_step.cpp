@@ -7,18 +7,30 @@
 
 namespace plume {
 
-InteractionStep::InteractionStep(std::size_t capacity) : ax_(capacity), ay_(capacity), az_(capacity) {
+InteractionStep::InteractionStep(std::size_t capacity, bool may_reorder)
+    : ax_(capacity), ay_(capacity), az_(capacity), may_reorder_(may_reorder) {
   grid_.reserve(capacity);
+  if (may_reorder_) {
+    column_scratch_.reset(capacity);
+    serial_scratch_.reset(capacity);
+  }
 }
 
 void InteractionStep::kick(std::span<const InteractionForce> forces, ParticlePool& pool, float h) {
   if (forces.empty() || pool.alive() == 0) return;
   float radius = 0.0f;
   for (const InteractionForce& f : forces) radius = std::max(radius, interaction_radius(f));
+  grid_.build({pool.alive(), pool.column(Attribute::px), pool.column(Attribute::py), pool.column(Attribute::pz),
+               pool.serial()},
+              radius);
+  if (may_reorder_ && kicks_ % kReorderEvery == 0) {
+    pool.permute(grid_.order(), column_scratch_, serial_scratch_);
+    grid_.follow_permuted_pool();
+  }
+  ++kicks_;
   const InteractionInputs in{pool.column(Attribute::px), pool.column(Attribute::py), pool.column(Attribute::pz),
                              pool.column(Attribute::vx), pool.column(Attribute::vy), pool.column(Attribute::vz),
-                             pool.column(Attribute::inverse_mass)};
-  grid_.build({pool.alive(), in.x, in.y, in.z}, radius);
+                             pool.column(Attribute::inverse_mass), pool.serial()};
   gather(forces, in);
   apply(h, speed_limit(forces), pool);
 }

@@ -8,7 +8,13 @@
 // anywhere in it): build the neighbour grid at the largest radius; gather every force's
 // acceleration into the particle's own slot; kick, and hold speeds to the flocking limit.
 // Buffers are sized to the pool's capacity once, at construction.
+//
+// Every kReorderEvery kicks the pool is permuted into the grid's order (cells in order, each
+// cell's particles by serial), so that the particles a visit reads are next to each other in
+// every column, not scattered over the pool. The grid orders each cell by serial, not index,
+// so the visits, and every particle's state, are the same with or without reordering.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include "core/aligned_buffer.hpp"
@@ -21,7 +27,9 @@ namespace plume {
 
 class InteractionStep {
  public:
-  explicit InteractionStep(std::size_t capacity);
+  // Pools are reordered only where `may_reorder`: nothing else holds particle indices (springs do).
+  static constexpr unsigned kReorderEvery = 16;
+  InteractionStep(std::size_t capacity, bool may_reorder);
 
   // Kicks the live particles of `pool` by h seconds of the forces between them.
   void kick(std::span<const InteractionForce> forces, ParticlePool& pool, float h);
@@ -32,6 +40,10 @@ class InteractionStep {
 
   NeighbourGrid grid_;
   AlignedBuffer<float> ax_, ay_, az_;
+  bool may_reorder_;
+  unsigned kicks_ = 0;
+  AlignedBuffer<float> column_scratch_;           // capacity, for ParticlePool::permute
+  AlignedBuffer<std::uint64_t> serial_scratch_;
 };
 
 }  // namespace plume

@@ -87,7 +87,7 @@ ParticleSystem::ParticleSystem(const PoolDescription& pool, ParticleModel model,
     : pool_(pool), model_(std::move(model)), time_(start_time), chunk_scratch_(std::make_unique<ChunkScratches>()),
       pool_scratch_(std::make_unique<Scratch>()) {
   check_look(model_.look, pool_);
-  if (!model_.interactions.empty()) interactions_ = std::make_unique<InteractionStep>(pool_.capacity());
+  if (!model_.interactions.empty()) interactions_ = std::make_unique<InteractionStep>(pool_.capacity(), model_.springs.empty());
   if (model_.fluid) fluid_ = std::make_unique<SphFluid>(*model_.fluid, model_.planes, pool_.capacity());
 }
 

@@ -2,6 +2,7 @@
 // What an interaction force reads of a pool: every live particle's state, by index, since a
 // particle's neighbours can be anywhere in it.
 #include <cstddef>
+#include <cstdint>
 
 namespace plume {
 
@@ -13,6 +14,7 @@ struct InteractionInputs {
   const float* vy = nullptr;
   const float* vz = nullptr;
   const float* inverse_mass = nullptr;  // 0 pins a particle: interactions move it no more than fields do
+  const std::uint64_t* serial = nullptr;  // who is who, whatever order the pool is in
 };
 
 // An acceleration, m/s^2.

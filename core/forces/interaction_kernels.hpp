@@ -18,8 +18,8 @@ namespace plume {
   float fx = 0.0f, fy = 0.0f, fz = 0.0f;
   grid.for_each_neighbour(slot, [&](std::size_t j, float dx, float dy, float dz, float r2) {
     if (!(r2 < r2_max)) return;
-    if (r2 == 0.0f) {
-      fx += j > i ? -f.stiffness : f.stiffness;
+    if (r2 == 0.0f) {  // coincident: push apart along x, the younger one way (by serial, not index)
+      fx += in.serial[j] > in.serial[i] ? -f.stiffness : f.stiffness;
       return;
     }
     const float d = std::sqrt(r2);

@@ -17,6 +17,9 @@ constexpr std::size_t kMaxAxisCells = 2048;
 
 // Offsets phase: 16384 cells (8 histograms of 64 KiB) a task.
 constexpr std::size_t kOffsetGrain = 16384;
+// Key sort: a cell holds a few tens of particles at most in a well-sized grid; 4096 cells
+// are tens of microseconds a task.
+constexpr std::size_t kKeySortGrain = 4096;
 
 }  // namespace
 
@@ -29,9 +32,9 @@ void NeighbourGrid::reserve(std::size_t capacity) {
   cell_of_.reset(capacity);
   order_.reset(capacity);
   slot_cell_.reset(capacity);
-  sx_.reset(capacity);
-  sy_.reset(capacity);
-  sz_.reset(capacity);
+  sx_.reset(capacity + kScanPad);
+  sy_.reset(capacity + kScanPad);
+  sz_.reset(capacity + kScanPad);
   histogram_.reset(kSortBlocks * max_cells_);
   cell_start_.reset(max_cells_ + 1);
   range_total_.reset(max_cells_ / kOffsetGrain + 2);
@@ -173,6 +176,7 @@ void NeighbourGrid::place(const PositionColumns& p) {
       }
     }
   });
+  if (p.key != nullptr) sort_cells_by_key(p.key);
   parallel_blocks(n_, kStreamGrain, [&](std::size_t b, std::size_t e) {
     for (std::size_t s = b; s < e; ++s) {
       const std::uint32_t i = order_[s];
@@ -181,6 +185,30 @@ void NeighbourGrid::place(const PositionColumns& p) {
       sy_[s] = p.y[i];
       sz_[s] = p.z[i];
     }
+  });
+}
+
+// Insertion sort of each cell's run by key: runs are short, and nearly sorted already when the
+// pool was last permuted into cell order, where insertion sort does one comparison a particle.
+void NeighbourGrid::sort_cells_by_key(const std::uint64_t* key) {
+  parallel_blocks(cell_count(), kKeySortGrain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t c = b; c < e; ++c) {
+      std::uint32_t* run = order_.data() + cell_start_[c];
+      const std::size_t length = cell_start_[c + 1] - cell_start_[c];
+      for (std::size_t k = 1; k < length; ++k) {
+        const std::uint32_t index = run[k];
+        const std::uint64_t at = key[index];
+        std::size_t m = k;
+        for (; m > 0 && key[run[m - 1]] > at; --m) run[m] = run[m - 1];
+        run[m] = index;
+      }
+    }
+  });
+}
+
+void NeighbourGrid::follow_permuted_pool() {
+  parallel_blocks(n_, kStreamGrain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t s = b; s < e; ++s) order_[s] = static_cast<std::uint32_t>(s);
   });
 }
 

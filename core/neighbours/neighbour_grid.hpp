@@ -16,7 +16,8 @@
 //             how many threads run them;
 //   offsets   one prefix sum over (cell, block): block b's particles of cell c start where
 //             block b-1's end, so within a cell particles stay in index order;
-//   place     each block writes its particles' indices to their slots; each slot then gathers.
+//   place     each block writes its particles' indices to their slots; with keys, each cell's
+//             run is then sorted by key; each slot then gathers its position.
 // Integers add exactly, so the sorted order is a pure function of the positions.
 //
 // The visit is a gather: each particle walks its 9 runs in a fixed order and accumulates into
@@ -28,21 +29,31 @@
 // within r is still in adjacent cells, only with more candidates to test. reserve() sizes
 // every buffer once; build() and the visits never allocate.
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/aligned_buffer.hpp"
 #include "core/parallel.hpp"
 
 namespace plume {
 
-// Positions of n particles, column by column.
+// Positions of n particles, column by column, and optionally a key each (a pool's serials).
+// With keys, the particles of a cell are in key order instead of index order, so every visit
+// is the same whatever order the pool holds its particles in: reordering the pool for
+// locality (ParticlePool::permute) changes no result.
 struct PositionColumns {
   std::size_t n = 0;
   const float* x = nullptr;
   const float* y = nullptr;
   const float* z = nullptr;
+  const std::uint64_t* key = nullptr;  // distinct keys, or null for index order
 };
 
 class NeighbourGrid {
@@ -55,6 +66,8 @@ class NeighbourGrid {
   // A visit costs hundreds of nanoseconds a particle (tens of neighbours, ~200 candidates):
   // 256 particles are tens of microseconds a task.
   static constexpr std::size_t kVisitGrain = 256;
+  // The scan reads whole groups of 4 slots; the sorted positions have 3 more.
+  static constexpr std::size_t kScanPad = 3;
 
   // Sizes the grid for up to `capacity` particles. Allocates; call it outside the step.
   void reserve(std::size_t capacity);
@@ -68,6 +81,12 @@ class NeighbourGrid {
   [[nodiscard]] float radius() const noexcept { return radius_; }
   [[nodiscard]] float cell_width() const noexcept { return cell_; }
   [[nodiscard]] std::size_t cell_count() const noexcept { return dims_[0] * dims_[1] * dims_[2]; }
+
+  // The sorted order: the particle index at each slot. Permuting a pool by it
+  // (ParticlePool::permute) puts every cell's particles next to each other in every column.
+  [[nodiscard]] std::span<const std::uint32_t> order() const noexcept { return {order_.data(), n_}; }
+  // Says the pool was just permuted by order(): the particle at slot s is now index s.
+  void follow_permuted_pool();
 
   // Calls fn(i, slot) once for every particle i, in parallel blocks of the sorted order
   // (neighbouring particles together, for the cache); `slot` is what for_each_neighbour takes.
@@ -106,10 +125,6 @@ class NeighbourGrid {
   }
 
   // The 9 runs of cells around `cell` (3 x 3 rows of 3), in z, y, x order, skipping `skip`.
-  // A run is scanned in batches: first a branch-free loop over the candidates that vectorises
-  // and writes every one's slot to a small buffer, keeping it only where r2 < r^2 (a store
-  // and an add, no jump); then visit() for the kept ones. Most candidates (~5 in 6) fail,
-  // and a branch on each would mispredict as often as it is taken.
   template <class Visit>
   void visit_runs(float xi, float yi, float zi, std::array<std::size_t, 3> cell, std::size_t skip,
                   Visit& visit) const {
@@ -120,25 +135,54 @@ class NeighbourGrid {
     for (std::size_t z = iz > 0 ? iz - 1 : 0; z <= iz + 1 && z < nz; ++z) {
       for (std::size_t y = iy > 0 ? iy - 1 : 0; y <= iy + 1 && y < ny; ++y) {
         const std::size_t row = nx * (y + ny * z);
-        const std::uint32_t end = cell_start_[row + x1 + 1];
-        for (std::uint32_t t = cell_start_[row + x0]; t < end;) {
-          constexpr std::uint32_t kBatch = 64;
-          std::uint32_t kept[kBatch];
-          std::uint32_t count = 0;
-          const std::uint32_t stop = end - t < kBatch ? end : t + kBatch;
-          for (; t < stop; ++t) {
-            const float dx = sx_[t] - xi, dy = sy_[t] - yi, dz = sz_[t] - zi;
-            kept[count] = t;
-            count += static_cast<std::uint32_t>((dx * dx + dy * dy + dz * dz < r2_max) & (t != skip));
-          }
-          for (std::uint32_t k = 0; k < count; ++k) {
-            const std::uint32_t s = kept[k];
-            const float dx = sx_[s] - xi, dy = sy_[s] - yi, dz = sz_[s] - zi;
-            visit(static_cast<std::size_t>(order_[s]), dx, dy, dz, dx * dx + dy * dy + dz * dz);
-          }
-        }
+        scan_run(cell_start_[row + x0], cell_start_[row + x1 + 1], xi, yi, zi, r2_max, skip, visit);
       }
     }
+  }
+
+  // Visits the slots [t, end) within r of (xi, yi, zi), in slot order. Four candidates are
+  // tested at once, branch-free: their |x_j - x_i|^2 (the same IEEE operations, in the same
+  // order, as the scalar visit gets) compared with r^2 gives a 4-bit mask, and only its set
+  // bits are visited. Most candidates (~5 in 6) fail, so one branch each would mispredict as
+  // often as it is taken. The last group reads up to 3 slots past the run (the columns are
+  // padded) and masks them off.
+  template <class Visit>
+  void scan_run(std::uint32_t t, std::uint32_t end, float xi, float yi, float zi, float r2_max, std::size_t skip,
+                Visit& visit) const {
+    const auto visit_slot = [&](std::uint32_t s) {
+      const float dx = sx_[s] - xi, dy = sy_[s] - yi, dz = sz_[s] - zi;
+      visit(static_cast<std::size_t>(order_[s]), dx, dy, dz, dx * dx + dy * dy + dz * dz);
+    };
+#if defined(__SSE2__)
+    const __m128 px = _mm_set1_ps(xi), py = _mm_set1_ps(yi), pz = _mm_set1_ps(zi), limit = _mm_set1_ps(r2_max);
+    constexpr std::uint32_t kBatch = 64;
+    std::uint32_t kept[kBatch];
+    while (t < end) {
+      const std::uint32_t stop = end - t < kBatch ? end : t + kBatch;
+      std::uint32_t count = 0;
+      for (; t < stop; t += 4) {
+        const __m128 dx = _mm_sub_ps(_mm_loadu_ps(sx_.data() + t), px);
+        const __m128 dy = _mm_sub_ps(_mm_loadu_ps(sy_.data() + t), py);
+        const __m128 dz = _mm_sub_ps(_mm_loadu_ps(sz_.data() + t), pz);
+        const __m128 r2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+        const auto mask = static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmplt_ps(r2, limit)));
+        for (std::uint32_t k = 0; k < 4; ++k) {
+          kept[count] = t + k;
+          count += (mask >> k) & 1u;
+        }
+      }
+      for (std::uint32_t k = 0; k < count; ++k) {
+        const std::uint32_t s = kept[k];
+        if (s < stop && s != skip) visit_slot(s);
+      }
+      t = stop;
+    }
+#else
+    for (; t < end; ++t) {
+      const float dx = sx_[t] - xi, dy = sy_[t] - yi, dz = sz_[t] - zi;
+      if (dx * dx + dy * dy + dz * dz < r2_max && t != skip) visit_slot(t);
+    }
+#endif
   }
 
   void find_bounds(const PositionColumns& p);
@@ -146,6 +190,7 @@ class NeighbourGrid {
   void count_cells();
   void prefix_offsets();
   void place(const PositionColumns& p);
+  void sort_cells_by_key(const std::uint64_t* key);
   [[nodiscard]] std::size_t block_begin(std::size_t b) const noexcept { return n_ * b / kSortBlocks; }
 
   std::size_t capacity_ = 0;
@@ -161,7 +206,7 @@ class NeighbourGrid {
   AlignedBuffer<std::uint32_t> cell_start_;   // cells + 1: where each cell's run begins
   AlignedBuffer<std::uint32_t> order_;        // by slot: the particle index
   AlignedBuffer<std::uint32_t> slot_cell_;    // by slot: the cell
-  AlignedBuffer<float> sx_, sy_, sz_;         // by slot: the position, for a contiguous scan
+  AlignedBuffer<float> sx_, sy_, sz_;         // by slot: the position, for a contiguous scan (+ kScanPad)
   AlignedBuffer<std::uint64_t> range_total_;  // the offsets phase's per-range sums
   std::array<std::array<float, 6>, kSortBlocks> block_bounds_{};
 };

@@ -179,6 +179,46 @@ TEST(NeighbourGrid, PointQueriesMeetExactlyTheParticlesWithinTheRadius) {
   }
 }
 
+// Keys (a pool's serials) order each cell: the same particles in another order, each with its
+// key, meet the same neighbours in the same order, and still exactly the brute-force ones.
+std::vector<std::vector<std::uint64_t>> neighbour_keys_in_visit_order(const Cloud& c, const std::vector<std::uint64_t>& key,
+                                                                      float r) {
+  NeighbourGrid grid;
+  grid.reserve(c.x.size());
+  PositionColumns columns = c.columns();
+  columns.key = key.data();
+  grid.build(columns, r);
+  std::vector<std::vector<std::uint64_t>> met(c.x.size());
+  grid.for_each_particle([&](std::size_t i, std::size_t slot) {
+    grid.for_each_neighbour(slot, [&](std::size_t j, float, float, float, float) { met[key[i]].push_back(key[j]); });
+  });
+  return met;
+}
+
+TEST(NeighbourGrid, KeyedCellsVisitInAnOrderThatNoPoolOrderChanges) {
+  const Cloud c = random_cloud(3000, 12.0f, 21);
+  const float r = 1.0f;
+  std::vector<std::uint64_t> key(c.x.size());
+  for (std::size_t i = 0; i < key.size(); ++i) key[i] = i;
+  // The same particles in a scrambled order: particle k of `shuffled` is particle order[k].
+  std::vector<std::size_t> order(c.x.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = (k * 1237 + 11) % order.size();
+  Cloud shuffled;
+  std::vector<std::uint64_t> shuffled_key;
+  for (std::size_t k : order) {
+    shuffled.add(c.x[k], c.y[k], c.z[k]);
+    shuffled_key.push_back(key[k]);
+  }
+  const auto met = neighbour_keys_in_visit_order(c, key, r);
+  EXPECT_EQ(neighbour_keys_in_visit_order(shuffled, shuffled_key, r), met);
+  const Pairs expected = brute_force(c, r);
+  for (std::size_t i = 0; i < met.size(); ++i) {
+    std::vector<std::size_t> found(met[i].begin(), met[i].end());
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(found, expected[i]) << "particle " << i;
+  }
+}
+
 TEST(NeighbourGrid, RebuildingAReservedGridDoesNotAllocate) {
   const Cloud c = random_cloud(2000, 8.0f, 9);
   NeighbourGrid grid;

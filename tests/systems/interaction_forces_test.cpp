@@ -11,6 +11,7 @@
 
 #include "core/pool_hash.hpp"
 #include "core/random.hpp"
+#include "systems/interaction_step.hpp"
 #include "systems/particle_system.hpp"
 
 namespace plume {
@@ -173,6 +174,48 @@ TEST(Interactions, AreBitIdenticalAtOneTwoAndSevenThreads) {
   const std::string flock = hash_after(random_flock(2.0f), 1, 20);
   EXPECT_EQ(hash_after(random_flock(2.0f), 2, 20), flock);
   EXPECT_EQ(hash_after(random_flock(2.0f), 7, 20), flock);
+}
+
+// 400 boids with separation, two of them on the same spot, kicked and drifted 40 steps: once
+// with the pool permuted into the grid's order every kReorderEvery kicks, once never. Each
+// particle (the hash takes them by serial) ends bit for bit the same.
+std::string hash_after_kicks(bool reorder, bool* permuted) {
+  constexpr std::size_t kBoids = 400;
+  constexpr float h = static_cast<float>(kStep);
+  const InteractionForce forces[] = {Flocking{1.0f, 0.02f, 2.0f, 0.5f, 2.0f}, Separation{0.3f, 5.0f}};
+  ParticlePool pool({kBoids, {}});
+  pool.spawn(kBoids);
+  float* x[3] = {pool.column(Attribute::px), pool.column(Attribute::py), pool.column(Attribute::pz)};
+  float* v[3] = {pool.column(Attribute::vx), pool.column(Attribute::vy), pool.column(Attribute::vz)};
+  for (std::size_t i = 0; i < kBoids; ++i) {
+    for (std::size_t a = 0; a < 3; ++a) {
+      x[a][i] = random_range(3, i, a, 0.0f, 4.0f);
+      v[a][i] = random_range(3, i, 3 + a, -1.0f, 1.0f);
+    }
+  }
+  for (std::size_t a = 0; a < 3; ++a) x[a][1] = x[a][0];
+  InteractionStep step(pool.capacity(), reorder);
+  for (int k = 0; k < 40; ++k) {
+    step.kick(forces, pool, h);
+    for (std::size_t a = 0; a < 3; ++a) {
+      float* p = pool.column(static_cast<Attribute>(static_cast<int>(Attribute::px) + a));
+      const float* u = pool.column(static_cast<Attribute>(static_cast<int>(Attribute::vx) + a));
+      for (std::size_t i = 0; i < kBoids; ++i) p[i] += h * u[i];
+    }
+  }
+  *permuted = false;
+  for (std::size_t i = 0; i < kBoids; ++i) *permuted = *permuted || pool.serial()[i] != i;
+  StateHash hash;
+  hash_pool(pool, hash);
+  return hash.hex();
+}
+
+TEST(Interactions, ReorderingThePoolByCellChangesNoParticlesState) {
+  bool permuted = false, kept = false;
+  const std::string reordered = hash_after_kicks(true, &permuted);
+  EXPECT_EQ(hash_after_kicks(false, &kept), reordered);
+  EXPECT_TRUE(permuted);
+  EXPECT_FALSE(kept);
 }
 
 }  // namespace
