@@ -140,6 +140,19 @@ class NeighbourGrid {
     }
   }
 
+  // For each 4-bit mask: the lanes set, in order (the rest 0), and how many.
+  static constexpr auto kPackedLanes = [] {
+    std::array<std::array<std::uint8_t, 4>, 16> lanes{};
+    for (std::uint32_t m = 0; m < 16; ++m) {
+      std::uint8_t n = 0;
+      for (std::uint8_t k = 0; k < 4; ++k) {
+        if ((m >> k) & 1u) lanes[m][n++] = k;
+      }
+    }
+    return lanes;
+  }();
+  static constexpr std::array<std::uint8_t, 16> kLaneCount{0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+
   // Visits the slots [t, end) within r of (xi, yi, zi), in slot order. Four candidates are
   // tested at once, branch-free: their |x_j - x_i|^2 (the same IEEE operations, in the same
   // order, as the scalar visit gets) compared with r^2 gives a 4-bit mask, and only its set
@@ -156,7 +169,7 @@ class NeighbourGrid {
 #if defined(__SSE2__)
     const __m128 px = _mm_set1_ps(xi), py = _mm_set1_ps(yi), pz = _mm_set1_ps(zi), limit = _mm_set1_ps(r2_max);
     constexpr std::uint32_t kBatch = 64;
-    std::uint32_t kept[kBatch];
+    std::uint32_t kept[kBatch + 3];
     while (t < end) {
       const std::uint32_t stop = end - t < kBatch ? end : t + kBatch;
       std::uint32_t count = 0;
@@ -166,10 +179,10 @@ class NeighbourGrid {
         const __m128 dz = _mm_sub_ps(_mm_loadu_ps(sz_.data() + t), pz);
         const __m128 r2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
         const auto mask = static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmplt_ps(r2, limit)));
-        for (std::uint32_t k = 0; k < 4; ++k) {
-          kept[count] = t + k;
-          count += (mask >> k) & 1u;
-        }
+        // Left-pack the group's kept slots: four stores that do not depend on one another,
+        // and one add carried to the next group.
+        for (std::uint32_t k = 0; k < 4; ++k) kept[count + k] = t + kPackedLanes[mask][k];
+        count += kLaneCount[mask];
       }
       for (std::uint32_t k = 0; k < count; ++k) {
         const std::uint32_t s = kept[k];
