@@ -29,7 +29,6 @@
 // within r is still in adjacent cells, only with more candidates to test. reserve() sizes
 // every buffer once; build() and the visits never allocate.
 #include <array>
-#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
