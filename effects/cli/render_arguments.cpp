@@ -37,9 +37,15 @@ void size_value(RenderOptions& o, std::string_view option, std::string_view text
   o.height = static_cast<int>(*h);
 }
 
+RenderQuality quality_value(std::string_view option, std::string_view text) {
+  if (text == "draft") return RenderQuality::draft;
+  if (text == "final") return RenderQuality::final;
+  throw UsageError(std::string(option) + ": expected draft or final, got " + quoted(text));
+}
+
 using Option = OptionSpec<RenderOptions>;
 
-constexpr std::array<Option, 11> kOptions = {{
+constexpr std::array<Option, 12> kOptions = {{
     {"--out", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.out = file_value(n, v); }},
     {"--frames", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.frames = frames_value(n, v); }},
     {"--duration", true,
@@ -58,6 +64,8 @@ constexpr std::array<Option, 11> kOptions = {{
      }},
     {"--force", false, [](RenderOptions& o, std::string_view, std::string_view) { o.force = true; }},
     {"--springs", false, [](RenderOptions& o, std::string_view, std::string_view) { o.spring_lines = true; }},
+    {"--quality", true,
+     [](RenderOptions& o, std::string_view n, std::string_view v) { o.quality = quality_value(n, v); }},
 }};
 
 }  // namespace

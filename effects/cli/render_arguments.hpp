@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "effects/render/render_quality.hpp"
+
 namespace plume::cli {
 
 // The most frames one render may have, however they are asked for (--frames, --duration,
@@ -28,6 +30,7 @@ struct RenderOptions {
   std::optional<std::uint64_t> seed;         // else the scene's
   bool force = false;                        // overwrite existing frames and files
   bool spring_lines = false;                 // springs drawn as lines over cloth and jello
+  RenderQuality quality = RenderQuality::final;  // draft: no float target, no bloom
 };
 
 // `args` follow the word "render". Returns nothing for --help.

@@ -116,6 +116,9 @@ void print_summary(std::FILE* out, const RenderOptions& options, const FrameName
   std::fprintf(out, "frames     %llu of %dx%d at %.6g fps: %.6g s of scene time\n",
                static_cast<unsigned long long>(frames), options.width, options.height, fps,
                static_cast<double>(frames) / fps);
+  std::fprintf(out, "quality    %s\n", options.quality == RenderQuality::final
+                                           ? "final (float target, bloom, filmic tone map)"
+                                           : "draft (8-bit, no bloom)");
   std::fprintf(out, "particles  %zu in the last frame, %zu at most\n", totals.last_particles, totals.peak_particles);
   std::fprintf(out, "simulate   %.2f ms per frame\n", per_frame(totals.simulate));
   std::fprintf(out, "render     %.2f ms per frame (draw and read back %.2f, video and hand-off %.2f)\n",
@@ -162,7 +165,7 @@ void render(const RenderOptions& options, std::FILE* out) {
       static_cast<std::size_t>(std::max(threads, tbb::info::default_concurrency())));
   tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : threads);
 
-  Renderer renderer(options.width, options.height, RenderStyle{.spring_lines = options.spring_lines});
+  Renderer renderer(options.width, options.height, RenderStyle{.spring_lines = options.spring_lines, .quality = options.quality});
   std::optional<VideoEncoder> video;
   if (video_file) video.emplace(video_file->temporary_path(), options.width, options.height, fps);
   std::optional<ContactSheet> sheet;

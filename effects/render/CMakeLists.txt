@@ -8,6 +8,7 @@ add_library(plume_render STATIC
   frame_pipeline.cpp
   gl_context.cpp
   gl_program.cpp
+  hdr_frame.cpp
   png_file.cpp
   program_on_path.cpp
   renderer.cpp

@@ -108,6 +108,7 @@ Renderer::Renderer(int width, int height, RenderStyle style)
       ground_("ground", shaders::kGroundVertex, shaders::kGroundFragment),
       surfaces_("surface", with_attributes(shaders::kSurfaceVertexBody), shaders::kSurfaceFragment),
       image_(width, height) {
+  if (style_.quality == RenderQuality::final) hdr_.emplace(width, height);
   GLfloat range[2] = {1.0f, 1.0f};
   glGetFloatv(GL_POINT_SIZE_RANGE, range);
   max_point_pixels_ = range[1];
@@ -164,6 +165,7 @@ const Image& Renderer::render(const RenderScene& scene) {
   sort_alpha(sprites, view);
   upload(sprites);
 
+  if (hdr_) hdr_->bind();
   glClearColor(style_.background[0], style_.background[1], style_.background[2], 1.0f);
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -174,6 +176,7 @@ const Image& Renderer::render(const RenderScene& scene) {
   const bool surfaces_drawn = draw_surfaces(scene, view);
   const bool depth_written = draw_springs(scene, view) || surfaces_drawn || !scene.grounds.empty();
   draw_sprites(view, depth_written);
+  if (hdr_) hdr_->resolve(style_.exposure, style_.bloom);
   read_back();
   return image_;
 }

@@ -1,12 +1,13 @@
 #pragma once
 // The off-screen particle renderer: point sprites on an OSMesa core-profile context.
 //
-// A frame: clear to the background; draw the ground planes faintly, with depth; draw each
+// A frame (into the float target at final quality, hdr_frame.hpp): clear to the background; draw the ground planes faintly, with depth; draw each
 // spring mesh's surface as lit, opaque triangles (spring_surface.hpp), with depth, and the
 // springs as lines where asked for or where they close no triangle; draw the alpha-blended
 // sprites of every alpha layer but the surfaces' together, sorted back to front
 // (premultiplied: ONE, ONE_MINUS_SRC_ALPHA); then the additive sprites (ONE, ONE), whose
-// order does not matter. Sprites test depth but do not write it, so the
+// order does not matter; at final quality, bloom and the tone map bring the float target
+// into the 8-bit framebuffer. Sprites test depth but do not write it, so the
 // ground and cloth hide what is behind them while sprites never hide one another.
 //
 // Pools upload column by column into eight GL buffers, one per attribute. Additive layers
@@ -19,12 +20,15 @@
 // scratch grow to the largest frame seen and are then reused.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "effects/render/depth_sort.hpp"
 #include "effects/render/gl_context.hpp"
 #include "effects/render/gl_program.hpp"
+#include "effects/render/hdr_frame.hpp"
 #include "effects/render/image.hpp"
+#include "effects/render/render_quality.hpp"
 #include "effects/render/render_scene.hpp"
 #include "effects/render/view_transform.hpp"
 
@@ -44,6 +48,9 @@ struct RenderStyle {
   float translucency = 0.35f;
   float specular = 0.25f;
   bool spring_lines = false;  // springs as lines over the surfaces too
+  RenderQuality quality = RenderQuality::final;
+  float exposure = 1.0f;  // final only: the tone map sees exposure * light
+  BloomLook bloom{.threshold = 1.0f, .strength = 0.8f};
 };
 
 class Renderer {
@@ -75,6 +82,7 @@ class Renderer {
 
   GlContext context_;
   RenderStyle style_;
+  std::optional<HdrFrame> hdr_;  // final quality only
   GlProgram sprites_;
   GlProgram lines_;
   GlProgram ground_;

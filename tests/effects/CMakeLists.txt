@@ -57,6 +57,7 @@ plume_test_binary(plume_effects_tests
   render/contact_sheet_test.cpp
   render/depth_sort_test.cpp
   render/frame_pipeline_test.cpp
+  render/hdr_frame_test.cpp
   render/png_file_test.cpp
   render/renderer_test.cpp
   render/spring_surface_test.cpp

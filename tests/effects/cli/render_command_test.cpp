@@ -59,10 +59,18 @@ TEST_F(RenderCli, ATinySceneRendersOneFramePerStepOfItsDurationAtTheRequestedSiz
   EXPECT_LT(last.pixel(2, 2)[0], 30);
   // The summary names frames, particles, times and where the frames went.
   EXPECT_NE(run.out.find("frames     15 of 96x54 at 30 fps"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("quality    final (float target, bloom, filmic tone map)"), std::string::npos);
   EXPECT_NE(run.out.find("particles  "), std::string::npos);
   EXPECT_NE(run.out.find("simulate   "), std::string::npos);
   EXPECT_NE(run.out.find("ms per frame (draw and read back"), std::string::npos);
   EXPECT_NE(run.out.find("clip/frame_0000.png ... " + work("clip/frame_0014.png")), std::string::npos) << run.out;
+}
+
+TEST_F(RenderCli, DraftQualityDrawsTheSameClipWithoutTheFloatTarget) {
+  const ProgramRun run = plume("render " + tiny() + " --out " + out("draft") + " --size 32x18 --frames 2 --quality draft");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("quality    draft (8-bit, no bloom)"), std::string::npos) << run.out;
+  EXPECT_EQ(read_png(work("draft/frame_0001.png")).width, 32);
 }
 
 TEST_F(RenderCli, OffATerminalProgressIsAPlainLineAtEveryTenth) {
@@ -185,6 +193,7 @@ TEST_F(RenderCli, BadInputIsAClearErrorAndWritesNothing) {
       {tiny() + " --size 100000x10", "got \"100000x10\""},
       {tiny() + " --size 64", "got \"64\""},
       {tiny() + " --frames 0", "plume: --frames: expected a whole number of frames"},
+      {tiny() + " --quality best", "plume: --quality: expected draft or final, got \"best\""},
       {tiny() + " --size 8193x720", "plume: --size: expected WIDTHxHEIGHT, each from 1 to 8192 pixels, got \"8193x720\""},
       {tiny() + " --size 1280x8193", "got \"1280x8193\""},
       {tiny() + " --frames 5184001",

@@ -56,10 +56,12 @@ ParticlePool pool_of(const std::vector<Sprite>& sprites) {
   return pool;
 }
 
-// A black background shows the sprites' light as it is.
+// A black background shows the sprites' light as it is; at draft quality the pixels are
+// that light itself, clipped at 1 (the final tone map has its own tests: hdr_frame_test).
 RenderStyle black() {
   RenderStyle style;
   style.background = {0.0f, 0.0f, 0.0f};
+  style.quality = RenderQuality::draft;
   return style;
 }
 
@@ -215,6 +217,7 @@ TEST(Renderer, AGroundPlaneShowsFaintlyBelowTheHorizon) {
 TEST(Renderer, TheBackgroundFillsTheFrame) {
   RenderStyle style;
   style.background = {0.2f, 0.4f, 0.6f};
+  style.quality = RenderQuality::draft;
   Renderer renderer(8, 8, style);
   const Image image = renderer.render(RenderScene{test_camera(), {}, {}});
   EXPECT_NEAR(image.pixel(3, 3)[0], 51, 1);

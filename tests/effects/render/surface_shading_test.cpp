@@ -66,9 +66,11 @@ struct FlatCloth {
   }
 };
 
+// Draft quality: pixels are the shade itself, with no tone map on the way out.
 RenderStyle unlit_black() {
   RenderStyle style;
   style.background = {0.0f, 0.0f, 0.0f};
+  style.quality = RenderQuality::draft;
   style.specular = 0.0f;
   style.translucency = 0.0f;
   return style;
