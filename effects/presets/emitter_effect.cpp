@@ -43,6 +43,7 @@ constexpr std::array kParameters = {
     parameter<&P::ground_friction, &JsonNode::non_negative_real>("ground_friction", "Coulomb friction on the ground"),
     parameter<&P::max_particles, particle_budget>("max_particles", "pool cap; spawns beyond it are dropped and counted"),
     parameter<&P::blend, blend_mode>("blend", "how the renderer blends: additive or alpha"),
+    parameter<&P::stretch, &JsonNode::non_negative_real>("stretch", "sprites drawn as streaks along the velocity over the path of this many s; 0 round"),
 };
 
 }  // namespace
@@ -89,6 +90,7 @@ LayerBlueprint emitter_effect_layer(std::string_view preset, const EmitterEffect
                                ColumnGroup::life | ColumnGroup::colour | ColumnGroup::size};
   layer.model = std::move(model);
   layer.emitter = std::move(emitter);
+  layer.stretch = p.stretch;
   return layer;
 }
 

@@ -67,6 +67,7 @@ struct EmitterEffectParameters {
   // Budget and blending.
   std::uint64_t max_particles = 10000;
   BlendMode blend = BlendMode::alpha;
+  float stretch = 0.0f;
 };
 
 // The parameters every one-emitter preset takes, in the order `plume effects` lists them.

@@ -12,7 +12,7 @@
 //   spark_lifetime [1.2, 2] s, spark_size [0.05, 0.08] m, spark_drag 1.2,
 //   spark_colours [[1, 0.25, 0.2], [0.3, 1, 0.35], [0.35, 0.5, 1], [1, 0.85, 0.3],
 //                  [0.9, 0.4, 1], [1, 1, 1]] (one per shell),
-//   spark_alpha_over_life [[0, 1], [0.6, 0.8], [1, 0]],
+//   spark_alpha_over_life [[0, 1], [0.6, 0.8], [1, 0]], spark_stretch 0 s (round sparks),
 //   gravity [0, -9.81, 0], max_particles 50000 (per layer), blend additive.
 // Rockets and sparks have unit mass; drag is f = -k v.
 #include <cstdint>
@@ -45,6 +45,7 @@ struct FireworksParameters {
   float spark_inherit = 0.3f;
   FloatRange spark_lifetime{1.2f, 2.0f};
   FloatRange spark_size{0.05f, 0.08f};
+  float spark_stretch = 0.0f;
   float spark_drag = 1.2f;
   std::vector<Vec3f> spark_colours = {{1.0f, 0.25f, 0.2f}, {0.3f, 1.0f, 0.35f}, {0.35f, 0.5f, 1.0f},
                                       {1.0f, 0.85f, 0.3f}, {0.9f, 0.4f, 1.0f},  {1.0f, 1.0f, 1.0f}};

@@ -25,6 +25,7 @@ struct LayerBlueprint {
   std::optional<Emitter> emitter;
   std::optional<DeathBurst> death_burst;  // each death bursts into layer burst_target
   std::size_t burst_target = 0;
+  float stretch = 0.0f;  // s: the renderer draws streaks over this long a path; 0 round sprites
 };
 
 // What a preset needs from the scene to lay out its layers.

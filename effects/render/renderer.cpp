@@ -27,13 +27,17 @@ constexpr std::size_t kGrain = 16384;
 // Springs' line vertices carry the first seven: position and colour.
 constexpr GLuint kLineFloats = 7;
 
-// The attributes in shader order (shaders::kParticleAttributes): position, colour, size;
-// null where the layer has no such column, so the style's default stands in.
-std::array<const float*, 8> columns_of(const ParticleView& layer) {
+// The attributes in shader order (shaders::kParticleAttributes): position, colour, size,
+// and the velocity the streak is made from (times the layer's stretch); null where the
+// layer has no such column or is not stretched, so the default stands in.
+std::array<const float*, 11> columns_of(const ParticleView& layer) {
   const auto column = [](std::span<const float> c) { return c.empty() ? nullptr : c.data(); };
-  return {column(layer.x),    column(layer.y),     column(layer.z),     column(layer.red),
-          column(layer.green), column(layer.blue), column(layer.alpha), column(layer.size)};
+  const auto streak = [&](std::span<const float> v) { return layer.stretch > 0.0f ? column(v) : nullptr; };
+  return {column(layer.x),     column(layer.y),    column(layer.z),     column(layer.red),
+          column(layer.green), column(layer.blue), column(layer.alpha), column(layer.size),
+          streak(layer.vx),    streak(layer.vy),   streak(layer.vz)};
 }
+
 
 std::string with_attributes(std::string_view body) {
   std::string source(shaders::kParticleAttributes);
@@ -49,7 +53,7 @@ std::uint32_t back_to_front(float depth) {
 }
 
 float default_value(const RenderStyle& style, std::size_t column) {
-  if (column < 3) return 0.0f;
+  if (column < 3 || column > 7) return 0.0f;
   return column < 7 ? style.default_colour[column - 3] : style.default_size;
 }
 
@@ -98,6 +102,7 @@ void set_view(const GlProgram& program, const ViewTransform& view) {
 struct Renderer::Source {
   std::size_t start;
   std::array<const float*, kAttributes> columns;
+  float stretch;
 };
 
 Renderer::Renderer(int width, int height, RenderStyle style)
@@ -208,7 +213,13 @@ void Renderer::find_surfaces(const RenderScene& scene) {
 void Renderer::sort_alpha(const RenderScene& scene, const ViewTransform& view) {
   sorted_ = 0;
   additive_ = 0;
-  for (const ParticleView& layer : scene.layers) (layer.blend == BlendMode::alpha ? sorted_ : additive_) += layer.count;
+  sorted_stretched_ = false;
+  additive_stretched_ = false;
+  for (const ParticleView& layer : scene.layers) {
+    const bool alpha = layer.blend == BlendMode::alpha;
+    (alpha ? sorted_ : additive_) += layer.count;
+    if (layer.stretch > 0.0f) (alpha ? sorted_stretched_ : additive_stretched_) = true;
+  }
   if (sorted_ == 0) return;
   if (keys_.size() < sorted_) {
     keys_.resize(sorted_);
@@ -243,7 +254,7 @@ void Renderer::sort_alpha(const RenderScene& scene, const ViewTransform& view) {
   first = 0;
   for (const ParticleView& layer : scene.layers) {
     if (layer.blend != BlendMode::alpha) continue;
-    sources.push_back(Source{first, columns_of(layer)});
+    sources.push_back(Source{first, columns_of(layer), layer.stretch});
     first += layer.count;
   }
   std::array<float, kAttributes> defaults{};
@@ -253,15 +264,17 @@ void Renderer::sort_alpha(const RenderScene& scene, const ViewTransform& view) {
   const std::uint64_t* keys = keys_.data();
   const Source* source_list = sources.data();
   const std::size_t source_count = sources.size();
+  const std::size_t gathered = sorted_stretched_ ? kAttributes : kRoundAttributes;
   parallel_blocks(sorted_, kGrain, [=](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k != end; ++k) {
       const auto j = static_cast<std::size_t>(keys[k] & 0xffffffffu);
       std::size_t s = source_count - 1;
       while (source_list[s].start > j) --s;
       const std::size_t i = j - source_list[s].start;
-      for (std::size_t c = 0; c < kAttributes; ++c) {
+      for (std::size_t c = 0; c < gathered; ++c) {
         const float* column = source_list[s].columns[c];
-        out[c][k] = column != nullptr ? column[i] : defaults[c];
+        const float scale = c < kRoundAttributes ? 1.0f : source_list[s].stretch;
+        out[c][k] = column != nullptr ? scale * column[i] : defaults[c];
       }
     }
   });
@@ -277,18 +290,25 @@ void Renderer::upload(const RenderScene& scene) {
     }
   }
   for (std::size_t c = 0; c < kAttributes; ++c) {
+    const bool streak = c >= kRoundAttributes;
     glBindBuffer(GL_ARRAY_BUFFER, columns_[c]);
-    if (sorted_ > 0) {
+    if (sorted_ > 0 && (!streak || sorted_stretched_)) {
       glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(sorted_ * sizeof(float)), staging_[c].data());
     }
+    if (streak && !additive_stretched_) continue;
     std::size_t offset = sorted_;
     for (const ParticleView& layer : scene.layers) {
       const std::size_t n = layer.count;
       if (layer.blend != BlendMode::additive || n == 0) continue;
       const float* data = columns_of(layer)[c];
-      if (data == nullptr) {
+      if (data == nullptr || streak) {
         if (fill_.size() < n) fill_.resize(n);
-        std::fill_n(fill_.begin(), n, default_value(style_, c));
+        if (data == nullptr) {
+          std::fill_n(fill_.begin(), n, default_value(style_, c));
+        } else {
+          const float stretch = layer.stretch;
+          std::transform(data, data + n, fill_.begin(), [stretch](float v) { return stretch * v; });
+        }
         data = fill_.data();
       }
       glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offset * sizeof(float)),
@@ -388,15 +408,30 @@ void Renderer::draw_sprites(const ViewTransform& view, bool depth_written) {
   glUniform1f(sprites_.uniform("pixels_per_metre"), view.pixels_per_metre);
   glUniform1f(sprites_.uniform("min_pixels"), style_.min_pixels);
   glUniform1f(sprites_.uniform("max_pixels"), max_point_pixels_);
+  glUniform2f(sprites_.uniform("viewport"), static_cast<float>(width()), static_cast<float>(height()));
   glBindVertexArray(particle_vao_);
   glDepthMask(GL_FALSE);
   if (!depth_written) glDisable(GL_DEPTH_TEST);
+  // The streak comes from its buffers only where a layer is stretched, else it is zero.
+  const auto streaks = [&](bool stretched) {
+    glUniform1i(sprites_.uniform("stretched"), stretched ? 1 : 0);
+    for (GLuint a = kRoundAttributes; a < kAttributes; ++a) {
+      if (stretched) {
+        glEnableVertexAttribArray(a);
+      } else {
+        glDisableVertexAttribArray(a);
+        glVertexAttrib1f(a, 0.0f);
+      }
+    }
+  };
   // Alpha sprites back to front, then additive light, which adds up in any order.
   if (sorted_ > 0) {
+    streaks(sorted_stretched_);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(sorted_));
   }
   if (additive_ > 0) {
+    streaks(additive_stretched_);
     glBlendFunc(GL_ONE, GL_ONE);
     glDrawArrays(GL_POINTS, static_cast<GLint>(sorted_), static_cast<GLsizei>(additive_));
   }

@@ -10,7 +10,9 @@
 // into the 8-bit framebuffer. Sprites test depth but do not write it, so the
 // ground and cloth hide what is behind them while sprites never hide one another.
 //
-// Pools upload column by column into eight GL buffers, one per attribute. Additive layers
+// Pools upload column by column into GL buffers, one per attribute; the three streak
+// columns (stretch x velocity, for sprites drawn along their motion) only where a layer
+// of that kind is stretched, else those attributes are constant zero. Additive layers
 // go straight from their pools' columns. Alpha sprites of every alpha layer are depth
 // sorted together, in parallel (oneTBB, in the caller's task arena: DepthSort), over 64-bit
 // keys, depth above and index below, so the order, and the frame, is the same at any
@@ -68,7 +70,9 @@ class Renderer {
   [[nodiscard]] int height() const noexcept { return context_.height(); }
 
  private:
-  static constexpr std::size_t kAttributes = 8;
+  // Position, colour, size, and the streak (stretch x velocity) of stretched layers.
+  static constexpr std::size_t kAttributes = 11;
+  static constexpr std::size_t kRoundAttributes = 8;  // all but the streak
   struct Source;
 
   void sort_alpha(const RenderScene& scene, const ViewTransform& view);
@@ -97,7 +101,9 @@ class Renderer {
   std::size_t capacity_ = 0;  // particles each column buffer holds
   std::size_t sorted_ = 0;    // alpha sprites this frame, first in the buffers
   std::size_t additive_ = 0;  // additive sprites this frame, after them
-  std::vector<float> fill_;   // a column a pool lacks, filled with its default
+  bool sorted_stretched_ = false;    // whether any alpha layer this frame is stretched
+  bool additive_stretched_ = false;  // and any additive one
+  std::vector<float> fill_;   // a column a pool lacks, filled with its default; or a streak, stretch x v
   std::vector<std::uint64_t> keys_;  // depth sort: back-to-front depth, then index
   DepthSort depth_sort_;
   std::array<std::vector<float>, kAttributes> staging_;  // alpha sprites, sorted

@@ -1,6 +1,8 @@
 #pragma once
 // The renderer's GLSL (3.30 core). Particle attributes come straight from a pool's SoA
-// columns, one float each, at locations 0-7: px, py, pz, red, green, blue, alpha, size.
+// columns, one float each, at locations 0-7: px, py, pz, red, green, blue, alpha, size;
+// sprites take a streak at 8-10, sx, sy, sz: the path, in metres, covered in the layer's
+// stretch time (stretch x velocity), zero where a layer is not stretched.
 // Every fragment leaves premultiplied colour (rgb * a, a), so one output serves additive
 // blending (ONE, ONE) and back-to-front alpha blending (ONE, ONE_MINUS_SRC_ALPHA).
 #include <string_view>
@@ -16,6 +18,9 @@ layout(location = 4) in float green;
 layout(location = 5) in float blue;
 layout(location = 6) in float alpha;
 layout(location = 7) in float size;
+layout(location = 8) in float sx;
+layout(location = 9) in float sy;
+layout(location = 10) in float sz;
 uniform mat4 view_projection;
 )";
 
@@ -26,36 +31,64 @@ uniform mat4 view_projection;
 // point of light.
 // Depth is taken at the sprite's front, half its size towards the eye, so a flake resting
 // on the ground is not cut in half by it.
+// A stretched sprite is a capsule on screen: the segment from the particle's position back
+// along its streak (p - s to p), projected, thickened by the sprite's radius. The point
+// sits at the segment's middle, sized to hold it (at most max_pixels: a longer streak is
+// cut to fit), and hands the fragment the segment's half in pixels (x right, y up).
 inline constexpr std::string_view kSpriteVertexBody = R"(
 uniform vec3 eye;
 uniform float pixels_per_metre;
 uniform float min_pixels;
 uniform float max_pixels;
+uniform bool stretched;
+uniform vec2 viewport;
 out vec4 light;
+flat out vec2 half_streak;
+flat out float point_pixels;
+vec2 window(vec4 clip) { return (0.5 * clip.xy / clip.w + 0.5) * viewport; }
 void main() {
   vec3 p = vec3(px, py, pz);
   vec4 clip = view_projection * vec4(p, 1.0);
+  float pixels = size * pixels_per_metre / max(clip.w, 1e-6);
+  float drawn = clamp(pixels, min_pixels, max_pixels);
+  half_streak = vec2(0.0);
+  if (stretched) {
+    vec4 tail = view_projection * vec4(p - vec3(sx, sy, sz), 1.0);
+    if (clip.w > 1e-6 && tail.w > 1e-6) {
+      half_streak = 0.5 * (window(clip) - window(tail));
+      float room = 0.5 * (max_pixels - drawn);
+      float reach = length(half_streak);
+      if (reach > room) half_streak *= room / reach;
+      p -= 0.5 * vec3(sx, sy, sz) * (reach > room ? room / reach : 1.0);
+      clip = view_projection * vec4(p, 1.0);
+    }
+  }
   vec3 to_eye = eye - p;
   float eye_distance = max(length(to_eye), 1e-6);
   vec4 front = view_projection * vec4(p + to_eye * min(0.5 * size / eye_distance, 0.5), 1.0);
   gl_Position = vec4(clip.xy, front.z / front.w * clip.w, clip.w);
-  float pixels = size * pixels_per_metre / max(clip.w, 1e-6);
-  float drawn = clamp(pixels, min_pixels, max_pixels);
   float cover = min(1.0, pixels / drawn);
-  gl_PointSize = drawn;
+  point_pixels = drawn + 2.0 * length(half_streak);
+  gl_PointSize = point_pixels;
   float a = clamp(alpha, 0.0, 1.0) * cover;
   light = vec4(vec3(red, green, blue) * a, a);
 }
 )";
 
-// A soft round sprite: (1 - r^2)^2 is 1 at the centre and falls to 0 with zero slope at
-// the rim, so overlapping sprites blend without hard edges.
+// A soft sprite: with r the distance from the sprite's segment (a point when it is not
+// stretched) over its radius, (1 - r^2)^2 is 1 on the segment and falls to 0 with zero
+// slope at the rim, so overlapping sprites blend without hard edges. q is the fragment's
+// offset from the point's centre in pixels, y up (gl_PointCoord runs down).
 inline constexpr std::string_view kSpriteFragment = R"(#version 330 core
 in vec4 light;
+flat in vec2 half_streak;
+flat in float point_pixels;
 out vec4 colour;
 void main() {
-  vec2 p = 2.0 * gl_PointCoord - 1.0;
-  float r2 = dot(p, p);
+  vec2 q = (gl_PointCoord - 0.5) * vec2(1.0, -1.0) * point_pixels;
+  float along = clamp(dot(q, half_streak) / max(dot(half_streak, half_streak), 1e-12), -1.0, 1.0);
+  vec2 off = (q - along * half_streak) / (0.5 * (point_pixels - 2.0 * length(half_streak)));
+  float r2 = dot(off, off);
   if (r2 >= 1.0) discard;
   float falloff = (1.0 - r2) * (1.0 - r2);
   colour = light * falloff;

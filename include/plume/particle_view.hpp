@@ -29,6 +29,9 @@ struct ParticleView {
   // columns above: springs[2k] and springs[2k + 1] are the ends of spring k. Empty for
   // effects without springs.
   std::span<const std::uint32_t> springs;
+  // How the renderer stretches the layer's sprites along their velocity: each is drawn as
+  // a streak over the path it covers in this many seconds (0: round sprites).
+  float stretch = 0.0f;
 };
 
 }  // namespace plume

@@ -61,6 +61,7 @@ plume_test_binary(plume_effects_tests
   render/png_file_test.cpp
   render/renderer_test.cpp
   render/spring_surface_test.cpp
+  render/stretched_sprite_test.cpp
   render/surface_shading_test.cpp)
 target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals Plume::render OpenVDB::openvdb)
 # allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
