@@ -180,7 +180,7 @@ const Image& Renderer::render(const RenderScene& scene) {
   draw_grounds(scene, view);
   const bool surfaces_drawn = draw_surfaces(scene, view);
   const bool depth_written = draw_springs(scene, view) || surfaces_drawn || !scene.grounds.empty();
-  draw_sprites(view, depth_written);
+  draw_sprites(scene, view, depth_written);
   if (hdr_) hdr_->resolve(style_.exposure, style_.bloom);
   read_back();
   return image_;
@@ -400,9 +400,29 @@ bool Renderer::draw_springs(const RenderScene& scene, const ViewTransform& view)
   return true;
 }
 
-void Renderer::draw_sprites(const ViewTransform& view, bool depth_written) {
+void Renderer::draw_sprites(const RenderScene& scene, const ViewTransform& view, bool depth_written) {
   if (sorted_ + additive_ == 0) return;
   sprites_.use();
+  // Soft particles: the ground planes' equations, and the camera's axes on screen.
+  constexpr std::size_t kSoftPlanes = 4;
+  const std::size_t soft = style_.soft_particles ? std::min(scene.grounds.size(), kSoftPlanes) : 0;
+  std::array<float, 4 * kSoftPlanes> planes{};
+  for (std::size_t i = 0; i < soft; ++i) {
+    const Plane plane{to_vec3f(scene.grounds[i].point), to_vec3f(scene.grounds[i].normal)};
+    const Vec3f n = plane.normal.normalized();
+    planes[4 * i] = n.x();
+    planes[4 * i + 1] = n.y();
+    planes[4 * i + 2] = n.z();
+    planes[4 * i + 3] = n.dot(plane.point);
+  }
+  const Vec3f camera_up = to_vec3f(scene.camera.up);
+  const Vec3f right = view.forward.cross(camera_up).normalized();
+  const Vec3f up = right.cross(view.forward);
+  glUniform1i(sprites_.uniform("soft_planes"), static_cast<GLint>(soft));
+  glUniform1f(sprites_.uniform("soft_radius"), style_.soft_radius);
+  glUniform4fv(sprites_.uniform("planes"), static_cast<GLsizei>(kSoftPlanes), planes.data());
+  glUniform3f(sprites_.uniform("right"), right.x(), right.y(), right.z());
+  glUniform3f(sprites_.uniform("up"), up.x(), up.y(), up.z());
   set_view(sprites_, view);
   glUniform3f(sprites_.uniform("eye"), view.eye.x(), view.eye.y(), view.eye.z());
   glUniform1f(sprites_.uniform("pixels_per_metre"), view.pixels_per_metre);

@@ -50,6 +50,10 @@ struct RenderStyle {
   float translucency = 0.35f;
   float specular = 0.25f;
   bool spring_lines = false;  // springs as lines over the surfaces too
+  // Sprites of at least soft_radius (m, as drawn) fade where they meet a ground plane
+  // (the first four), over their radius.
+  bool soft_particles = true;
+  float soft_radius = 0.1f;
   RenderQuality quality = RenderQuality::final;
   float exposure = 1.0f;  // final only: the tone map sees exposure * light
   BloomLook bloom{.threshold = 1.0f, .strength = 0.8f};
@@ -81,7 +85,7 @@ class Renderer {
   void draw_grounds(const RenderScene& scene, const ViewTransform& view);
   bool draw_surfaces(const RenderScene& scene, const ViewTransform& view);
   bool draw_springs(const RenderScene& scene, const ViewTransform& view);
-  void draw_sprites(const ViewTransform& view, bool depth_written);
+  void draw_sprites(const RenderScene& scene, const ViewTransform& view, bool depth_written);
   void read_back();
 
   GlContext context_;

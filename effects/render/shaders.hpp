@@ -45,6 +45,8 @@ uniform vec2 viewport;
 out vec4 light;
 flat out vec2 half_streak;
 flat out float point_pixels;
+flat out vec3 centre;
+flat out float metres_per_pixel;
 vec2 window(vec4 clip) { return (0.5 * clip.xy / clip.w + 0.5) * viewport; }
 void main() {
   vec3 p = vec3(px, py, pz);
@@ -68,6 +70,8 @@ void main() {
   vec4 front = view_projection * vec4(p + to_eye * min(0.5 * size / eye_distance, 0.5), 1.0);
   gl_Position = vec4(clip.xy, front.z / front.w * clip.w, clip.w);
   float cover = min(1.0, pixels / drawn);
+  centre = p;
+  metres_per_pixel = max(clip.w, 1e-6) / pixels_per_metre;
   point_pixels = drawn + 2.0 * length(half_streak);
   gl_PointSize = point_pixels;
   float a = clamp(alpha, 0.0, 1.0) * cover;
@@ -79,10 +83,24 @@ void main() {
 // stretched) over its radius, (1 - r^2)^2 is 1 on the segment and falls to 0 with zero
 // slope at the rim, so overlapping sprites blend without hard edges. q is the fragment's
 // offset from the point's centre in pixels, y up (gl_PointCoord runs down).
+// Soft particles: the fragment's world point on the sprite's screen-aligned disc,
+// x = centre + (q.x right + q.y up) metres_per_pixel, is at signed height
+// h = n . x - n . a over each ground plane (normal n, through a); the light fades as
+// clamp(h / radius, 0, 1), radius the sprite's drawn radius in metres, so a sprite that
+// meets the ground fades to nothing along the ground line instead of being cut there.
+// Sprites drawn under soft_radius (snowflakes, sparks) stay whole: a flake resting on the
+// ground is settled snow, not a puff that meets it.
 inline constexpr std::string_view kSpriteFragment = R"(#version 330 core
 in vec4 light;
 flat in vec2 half_streak;
 flat in float point_pixels;
+flat in vec3 centre;
+flat in float metres_per_pixel;
+uniform int soft_planes;
+uniform float soft_radius;
+uniform vec4 planes[4];  // normal, and normal . point
+uniform vec3 right;
+uniform vec3 up;
 out vec4 colour;
 void main() {
   vec2 q = (gl_PointCoord - 0.5) * vec2(1.0, -1.0) * point_pixels;
@@ -91,6 +109,13 @@ void main() {
   float r2 = dot(off, off);
   if (r2 >= 1.0) discard;
   float falloff = (1.0 - r2) * (1.0 - r2);
+  float radius = 0.5 * (point_pixels - 2.0 * length(half_streak)) * metres_per_pixel;
+  if (soft_planes > 0 && radius >= soft_radius) {
+    vec3 world = centre + (q.x * right + q.y * up) * metres_per_pixel;
+    for (int i = 0; i < soft_planes; ++i) {
+      falloff *= clamp((dot(planes[i].xyz, world) - planes[i].w) / radius, 0.0, 1.0);
+    }
+  }
   colour = light * falloff;
 }
 )";
