@@ -44,9 +44,10 @@ TEST_F(WriteFailures, AFrameBeyondTheFileSizeLimit) {
   EXPECT_TRUE(fs::is_empty(work("clip"))) << "no staging left";
 }
 
-// 64x64 frames of ~550 bytes fit under 1 KiB, a sheet of three tiles (~1.4 KiB) does not.
+// 64x64 draft frames of ~550 bytes fit under 1 KiB (final ones, their glow smoother, may
+// not), a sheet of three tiles (~1.4 KiB) does not.
 TEST_F(WriteFailures, AContactSheetBeyondTheFileSizeLimit) {
-  const ProgramRun run = plume(render("--size 64x64 --frames 3 --contact-sheet '" + work("sheet.png") + "'"),
+  const ProgramRun run = plume(render("--size 64x64 --frames 3 --quality draft --contact-sheet '" + work("sheet.png") + "'"),
                                size_limit(2));
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.err, "plume: cannot write PNG \"" + work("sheet.png") + "\": File too large\n");
