@@ -1,14 +1,15 @@
 #pragma once
 // The off-screen particle renderer: point sprites on an OSMesa core-profile context.
 //
-// A frame (into the float target at final quality, hdr_frame.hpp): clear to the background; draw the ground planes faintly, with depth; draw each
-// spring mesh's surface as lit, opaque triangles (spring_surface.hpp), with depth, and the
+// A frame (into the float target at final quality, hdr_frame.hpp): clear to the
+// background; draw the ground planes faintly, with depth; draw each spring mesh's surface as lit, opaque triangles (spring_surface.hpp), with depth, and the
 // springs as lines where asked for or where they close no triangle; draw the alpha-blended
 // sprites of every alpha layer but the surfaces' together, sorted back to front
 // (premultiplied: ONE, ONE_MINUS_SRC_ALPHA); then the additive sprites (ONE, ONE), whose
 // order does not matter; at final quality, bloom and the tone map bring the float target
 // into the 8-bit framebuffer. Sprites test depth but do not write it, so the
-// ground and cloth hide what is behind them while sprites never hide one another.
+// ground and cloth hide what is behind them while sprites never hide one another; big
+// sprites fade where they meet a ground plane (soft particles, shaders.hpp).
 //
 // Pools upload column by column into GL buffers, one per attribute; the three streak
 // columns (stretch x velocity, for sprites drawn along their motion) only where a layer
