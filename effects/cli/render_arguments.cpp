@@ -37,9 +37,15 @@ void size_value(RenderOptions& o, std::string_view option, std::string_view text
   o.height = static_cast<int>(*h);
 }
 
+RenderQuality quality_value(std::string_view option, std::string_view text) {
+  if (text == "draft") return RenderQuality::draft;
+  if (text == "final") return RenderQuality::final;
+  throw UsageError(std::string(option) + ": expected draft or final, got " + quoted(text));
+}
+
 using Option = OptionSpec<RenderOptions>;
 
-constexpr std::array<Option, 14> kOptions = {{
+constexpr std::array<Option, 15> kOptions = {{
     {"--out", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.out = file_value(n, v); }},
     {"--frames", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.frames = frames_value(n, v); }},
     {"--duration", true,
@@ -63,6 +69,8 @@ constexpr std::array<Option, 14> kOptions = {{
     {"--resume", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.resume = file_value(n, v); }},
     {"--checkpoint", true,
      [](RenderOptions& o, std::string_view n, std::string_view v) { o.checkpoint = file_value(n, v); }},
+    {"--quality", true,
+     [](RenderOptions& o, std::string_view n, std::string_view v) { o.quality = quality_value(n, v); }},
 }};
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "effects/cli/frame_range.hpp"
+#include "effects/render/render_quality.hpp"
 
 namespace plume::cli {
 
@@ -33,6 +34,7 @@ struct RenderOptions {
   std::optional<FrameRange> frame_range;     // only these frames of the clip
   std::optional<std::string> resume;         // a checkpoint at a frame boundary to start from
   std::optional<std::string> checkpoint;     // the state after the last frame rendered
+  RenderQuality quality = RenderQuality::final;  // draft: no float target, no bloom
 };
 
 // `args` follow the word "render". Returns nothing for --help.

@@ -1,15 +1,19 @@
 #pragma once
 // The off-screen particle renderer: point sprites on an OSMesa core-profile context.
 //
-// A frame: clear to the background; draw the ground planes faintly, with depth; draw each
-// spring mesh's surface as lit, opaque triangles (spring_surface.hpp), with depth, and the
+// A frame (into the float target at final quality, hdr_frame.hpp): clear to the
+// background; draw the ground planes faintly, with depth; draw each spring mesh's surface as lit, opaque triangles (spring_surface.hpp), with depth, and the
 // springs as lines where asked for or where they close no triangle; draw the alpha-blended
 // sprites of every alpha layer but the surfaces' together, sorted back to front
 // (premultiplied: ONE, ONE_MINUS_SRC_ALPHA); then the additive sprites (ONE, ONE), whose
-// order does not matter. Sprites test depth but do not write it, so the
-// ground and cloth hide what is behind them while sprites never hide one another.
+// order does not matter; at final quality, bloom and the tone map bring the float target
+// into the 8-bit framebuffer. Sprites test depth but do not write it, so the
+// ground and cloth hide what is behind them while sprites never hide one another; big
+// sprites fade where they meet a ground plane (soft particles, shaders.hpp).
 //
-// Pools upload column by column into eight GL buffers, one per attribute. Additive layers
+// Pools upload column by column into GL buffers, one per attribute; the three streak
+// columns (stretch x velocity, for sprites drawn along their motion) only where a layer
+// of that kind is stretched, else those attributes are constant zero. Additive layers
 // go straight from their pools' columns. Alpha sprites of every alpha layer are depth
 // sorted together, in parallel (oneTBB, in the caller's task arena: DepthSort), over 64-bit
 // keys, depth above and index below, so the order, and the frame, is the same at any
@@ -19,12 +23,15 @@
 // scratch grow to the largest frame seen and are then reused.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "effects/render/depth_sort.hpp"
 #include "effects/render/gl_context.hpp"
 #include "effects/render/gl_program.hpp"
+#include "effects/render/hdr_frame.hpp"
 #include "effects/render/image.hpp"
+#include "effects/render/render_quality.hpp"
 #include "effects/render/render_scene.hpp"
 #include "effects/render/view_transform.hpp"
 
@@ -44,6 +51,13 @@ struct RenderStyle {
   float translucency = 0.35f;
   float specular = 0.25f;
   bool spring_lines = false;  // springs as lines over the surfaces too
+  // Sprites of at least soft_radius (m, as drawn) fade where they meet a ground plane
+  // (the first four), over their radius.
+  bool soft_particles = true;
+  float soft_radius = 0.1f;
+  RenderQuality quality = RenderQuality::final;
+  float exposure = 1.0f;  // final only: the tone map sees exposure * light
+  BloomLook bloom{.threshold = 1.0f, .strength = 0.8f};
 };
 
 class Renderer {
@@ -61,7 +75,9 @@ class Renderer {
   [[nodiscard]] int height() const noexcept { return context_.height(); }
 
  private:
-  static constexpr std::size_t kAttributes = 8;
+  // Position, colour, size, and the streak (stretch x velocity) of stretched layers.
+  static constexpr std::size_t kAttributes = 11;
+  static constexpr std::size_t kRoundAttributes = 8;  // all but the streak
   struct Source;
 
   void sort_alpha(const RenderScene& scene, const ViewTransform& view);
@@ -70,11 +86,12 @@ class Renderer {
   void draw_grounds(const RenderScene& scene, const ViewTransform& view);
   bool draw_surfaces(const RenderScene& scene, const ViewTransform& view);
   bool draw_springs(const RenderScene& scene, const ViewTransform& view);
-  void draw_sprites(const ViewTransform& view, bool depth_written);
+  void draw_sprites(const RenderScene& scene, const ViewTransform& view, bool depth_written);
   void read_back();
 
   GlContext context_;
   RenderStyle style_;
+  std::optional<HdrFrame> hdr_;  // final quality only
   GlProgram sprites_;
   GlProgram lines_;
   GlProgram ground_;
@@ -89,7 +106,9 @@ class Renderer {
   std::size_t capacity_ = 0;  // particles each column buffer holds
   std::size_t sorted_ = 0;    // alpha sprites this frame, first in the buffers
   std::size_t additive_ = 0;  // additive sprites this frame, after them
-  std::vector<float> fill_;   // a column a pool lacks, filled with its default
+  bool sorted_stretched_ = false;    // whether any alpha layer this frame is stretched
+  bool additive_stretched_ = false;  // and any additive one
+  std::vector<float> fill_;   // a column a pool lacks, filled with its default; or a streak, stretch x v
   std::vector<std::uint64_t> keys_;  // depth sort: back-to-front depth, then index
   DepthSort depth_sort_;
   std::array<std::vector<float>, kAttributes> staging_;  // alpha sprites, sorted

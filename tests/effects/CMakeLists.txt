@@ -63,9 +63,12 @@ plume_test_binary(plume_effects_tests
   render/contact_sheet_test.cpp
   render/depth_sort_test.cpp
   render/frame_pipeline_test.cpp
+  render/hdr_frame_test.cpp
   render/png_file_test.cpp
   render/renderer_test.cpp
+  render/soft_particle_test.cpp
   render/spring_surface_test.cpp
+  render/stretched_sprite_test.cpp
   render/surface_shading_test.cpp)
 target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals plume::checkpoint Plume::render OpenVDB::openvdb)
 # allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
