@@ -99,6 +99,14 @@ class PlumeProgram : public testing::Test {
     return collect(std::system(command(args, as_nobody, program.string()).c_str()));
   }
 
+  // `name` in the scratch folder, quoted for the shell; appended, as "'" + std::string trips a false -Wrestrict in GCC 12.
+  std::string q(const std::string& name) const {
+    std::string quoted = "'";
+    quoted += work(name);
+    quoted += '\'';
+    return quoted;
+  }
+
   // A copy of `file` in the scratch folder, readable by every user.
   std::string scratch_copy(const std::string& file) const {
     const fs::path copy = dir_ / fs::path(file).filename();

@@ -37,13 +37,6 @@ const std::string kFire = scene_path("fire.json");
 
 class CheckpointCli : public testing_support::PlumeProgram {
  protected:
-  // Quoted for the shell; appended, as "'" + std::string trips a false -Wrestrict in GCC 12.
-  std::string q(const std::string& name) const {
-    std::string quoted = "'";
-    quoted += work(name);
-    quoted += '\'';
-    return quoted;
-  }
 
   // The state hash `plume simulate` prints for `args`.
   std::string hash(const std::string& args) const {

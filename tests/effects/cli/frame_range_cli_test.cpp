@@ -27,13 +27,6 @@ class FrameRangeCli : public testing_support::PlumeProgram {
     PlumeProgram::SetUp();
     write("tiny.json", testing_support::kTinyCampfireScene);
   }
-  // Quoted for the shell; appended, as "'" + std::string trips a false -Wrestrict in GCC 12.
-  std::string q(const std::string& name) const {
-    std::string quoted = "'";
-    quoted += work(name);
-    quoted += '\'';
-    return quoted;
-  }
   ProgramRun render(const std::string& folder, const std::string& args) const {
     return plume("render " + q("tiny.json") + " --size 64x64 --threads 2 --out " + q(folder) + " " + args);
   }

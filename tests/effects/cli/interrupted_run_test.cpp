@@ -44,13 +44,6 @@ class InterruptedRun : public testing_support::PlumeProgram {
     PlumeProgram::SetUp();
     write("tiny.json", kScene);
   }
-  // Quoted for the shell; appended, as "'" + std::string trips a false -Wrestrict in GCC 12.
-  std::string q(const std::string& name) const {
-    std::string quoted = "'";
-    quoted += work(name);
-    quoted += '\'';
-    return quoted;
-  }
   std::string render_all(const std::string& folder) const {
     return "render " + q("tiny.json") + " --out " + q(folder) + " --video " + q("clip.mp4") + " --contact-sheet " +
            q("sheet.png");

@@ -10,19 +10,12 @@
 #include "effects/render/renderer.hpp"
 #include "effects/render/tone_map.hpp"
 #include "effects/world/pool_view.hpp"
+#include "tests/effects/render/front_camera.hpp"
 
 namespace plume {
 namespace {
 
-// Looks down -z at the origin from 10 m.
-Camera test_camera() {
-  Camera camera;
-  camera.eye = {0.0f, 0.0f, 10.0f};
-  camera.target = {0.0f, 0.0f, 0.0f};
-  camera.up = {0.0f, 1.0f, 0.0f};
-  camera.fov_degrees = 45.0f;
-  return camera;
-}
+using testing_support::front_camera;
 
 RenderStyle final_black(float bloom_strength) {
   RenderStyle style;
@@ -60,7 +53,7 @@ TEST(ToneMap, FinalPixelsFollowTheCurveOfExposureTimesLight) {
     style.background = {background, 0.5f * background, 0.0f};
     style.exposure = exposure;
     Renderer renderer(16, 8, style);
-    const Image& image = renderer.render(RenderScene{test_camera(), {}, {}});
+    const Image& image = renderer.render(RenderScene{front_camera(), {}, {}});
     const std::uint8_t* p = image.pixel(5, 3);
     EXPECT_NEAR(p[0], level(filmic_tone_map(exposure * background)), 1) << background;
     EXPECT_NEAR(p[1], level(filmic_tone_map(exposure * 0.5f * background)), 1) << background;
@@ -92,7 +85,7 @@ struct TwoSprites {
 Image draw(const ParticlePool& pool, const RenderStyle& style, int width, int height) {
   Renderer renderer(width, height, style);
   const std::vector<ParticleView> layers = {pool_view(pool, BlendMode::additive)};
-  return renderer.render(RenderScene{test_camera(), layers, {}});
+  return renderer.render(RenderScene{front_camera(), layers, {}});
 }
 
 TEST(Bloom, SpreadsLightOnlyAroundBrightPixels) {

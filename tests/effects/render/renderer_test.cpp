@@ -17,6 +17,7 @@
 #include "effects/render/renderer.hpp"
 #include "effects/scene/float3_conversion.hpp"
 #include "effects/world/pool_view.hpp"
+#include "tests/effects/render/front_camera.hpp"
 
 namespace plume {
 namespace {
@@ -24,15 +25,7 @@ namespace {
 constexpr int kWidth = 64;
 constexpr int kHeight = 48;
 
-// Looks down -z from the origin's front: the target is 10 m ahead.
-Camera test_camera() {
-  Camera camera;
-  camera.eye = {0.0f, 0.0f, 10.0f};
-  camera.target = {0.0f, 0.0f, 0.0f};
-  camera.up = {0.0f, 1.0f, 0.0f};
-  camera.fov_degrees = 45.0f;
-  return camera;
-}
+using testing_support::front_camera;
 
 struct Sprite {
   Vec3f position;
@@ -85,7 +78,7 @@ Image draw(Renderer& renderer, const std::vector<SpriteLayer>& layers, std::span
   }
   std::vector<PlaneView> ground_views;
   for (const Plane& plane : grounds) ground_views.push_back({to_float3(plane.point), to_float3(plane.normal)});
-  return renderer.render(RenderScene{test_camera(), views, ground_views});
+  return renderer.render(RenderScene{front_camera(), views, ground_views});
 }
 
 int brightness(const Image& image, int x, int y) {
@@ -219,7 +212,7 @@ TEST(Renderer, TheBackgroundFillsTheFrame) {
   style.background = {0.2f, 0.4f, 0.6f};
   style.quality = RenderQuality::draft;
   Renderer renderer(8, 8, style);
-  const Image image = renderer.render(RenderScene{test_camera(), {}, {}});
+  const Image image = renderer.render(RenderScene{front_camera(), {}, {}});
   EXPECT_NEAR(image.pixel(3, 3)[0], 51, 1);
   EXPECT_NEAR(image.pixel(3, 3)[1], 102, 1);
   EXPECT_NEAR(image.pixel(3, 3)[2], 153, 1);

@@ -9,21 +9,14 @@
 
 #include "effects/render/renderer.hpp"
 #include "effects/world/pool_view.hpp"
+#include "tests/effects/render/front_camera.hpp"
 
 namespace plume {
 namespace {
 
 constexpr int kSide = 64;
 
-// Level with the ground, so the plane (seen edge on) is not drawn and hides nothing.
-Camera level_camera() {
-  Camera camera;
-  camera.eye = {0.0f, 0.0f, 10.0f};
-  camera.target = {0.0f, 0.0f, 0.0f};
-  camera.up = {0.0f, 1.0f, 0.0f};
-  camera.fov_degrees = 45.0f;
-  return camera;
-}
+using testing_support::front_camera;
 
 // A white additive sprite `size` across, centred on the ground line y = 0, at draft
 // quality so the pixels are its light.
@@ -40,7 +33,7 @@ Image sprite_on_ground(bool soft, float size = 4.0f) {
   Renderer renderer(kSide, kSide, style);
   const std::vector<ParticleView> layers = {pool_view(pool, BlendMode::additive)};
   const std::vector<PlaneView> grounds = {PlaneView{{0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}}};
-  return renderer.render(RenderScene{level_camera(), layers, grounds});
+  return renderer.render(RenderScene{front_camera(), layers, grounds});
 }
 
 TEST(SoftParticles, ASpriteOnTheGroundFadesToZeroAtTheGroundLine) {

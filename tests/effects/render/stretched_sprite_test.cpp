@@ -11,20 +11,14 @@
 #include "effects/render/renderer.hpp"
 #include "effects/render/view_transform.hpp"
 #include "effects/world/pool_view.hpp"
+#include "tests/effects/render/front_camera.hpp"
 
 namespace plume {
 namespace {
 
 constexpr int kSide = 128;
 
-Camera test_camera() {
-  Camera camera;
-  camera.eye = {0.0f, 0.0f, 10.0f};
-  camera.target = {0.0f, 0.0f, 0.0f};
-  camera.up = {0.0f, 1.0f, 0.0f};
-  camera.fov_degrees = 45.0f;
-  return camera;
-}
+using testing_support::front_camera;
 
 // Where a world point lands in the image, pixels from the top-left corner, y down.
 Eigen::Vector2d image_point(const ViewTransform& view, const Vec3f& p) {
@@ -87,11 +81,11 @@ Image draw_one(const Vec3f& position, const Vec3f& velocity, float stretch, Blen
   style.quality = RenderQuality::draft;  // the light as it is, no bloom around it
   Renderer renderer(kSide, kSide, style);
   const std::vector<ParticleView> layers = {view};
-  return renderer.render(RenderScene{test_camera(), layers, {}});
+  return renderer.render(RenderScene{front_camera(), layers, {}});
 }
 
 TEST(StretchedSprite, ItsLitPixelsLineUpWithTheProjectedVelocity) {
-  const ViewTransform view = view_transform(test_camera(), kSide, kSide);
+  const ViewTransform view = view_transform(front_camera(), kSide, kSide);
   const Vec3f position(0.3f, -0.2f, 0.0f);
   const float stretch = 0.4f;
   for (const BlendMode blend : {BlendMode::additive, BlendMode::alpha}) {
