@@ -3,46 +3,45 @@
 #include <variant>
 
 #include "effects/checkpoint/checkpoint_error.hpp"
+#include "effects/checkpoint/vec3_bytes.hpp"
 
 namespace plume {
 namespace {
 
-void put(ByteWriter& out, const Vec3f& v) { out.floats({v.data(), 3}); }
-void get(ByteReader& in, Vec3f& v) { in.floats({v.data(), 3}); }
 
 struct SavePose {
   ByteWriter& out;
-  void operator()(const SolidSphere& s) const { put(out, s.centre); }
+  void operator()(const SolidSphere& s) const { put_vec3(out, s.centre); }
   void operator()(const SolidBox& b) const {
-    put(out, b.centre);
+    put_vec3(out, b.centre);
     out.floats({b.rotation.data(), 9});
   }
   void operator()(const SolidCapsule& c) const {
-    put(out, c.a);
-    put(out, c.b);
+    put_vec3(out, c.a);
+    put_vec3(out, c.b);
   }
-  void operator()(const HeightField& f) const { put(out, f.origin); }
+  void operator()(const HeightField& f) const { put_vec3(out, f.origin); }
   // The lattice is the scene's (read from its file); only where it stands and how it turns moves.
   void operator()(const LevelSet& l) const {
-    put(out, l.centre);
+    put_vec3(out, l.centre);
     out.floats({l.rotation.data(), 9});
   }
 };
 
 struct RestorePose {
   ByteReader& in;
-  void operator()(SolidSphere& s) const { get(in, s.centre); }
+  void operator()(SolidSphere& s) const { get_vec3(in, s.centre); }
   void operator()(SolidBox& b) const {
-    get(in, b.centre);
+    get_vec3(in, b.centre);
     in.floats({b.rotation.data(), 9});
   }
   void operator()(SolidCapsule& c) const {
-    get(in, c.a);
-    get(in, c.b);
+    get_vec3(in, c.a);
+    get_vec3(in, c.b);
   }
-  void operator()(HeightField& f) const { get(in, f.origin); }
+  void operator()(HeightField& f) const { get_vec3(in, f.origin); }
   void operator()(LevelSet& l) const {
-    get(in, l.centre);
+    get_vec3(in, l.centre);
     in.floats({l.rotation.data(), 9});
   }
 };
@@ -54,8 +53,8 @@ void save_collider_poses(const ColliderSet& colliders, ByteWriter& out) {
   for (const Collider& c : colliders.colliders()) {
     out.u8(static_cast<std::uint8_t>(c.shape.index()));
     std::visit(SavePose{out}, c.shape);
-    put(out, c.velocity);
-    put(out, c.angular_velocity);
+    put_vec3(out, c.velocity);
+    put_vec3(out, c.angular_velocity);
   }
 }
 
@@ -71,8 +70,8 @@ void restore_collider_poses(ColliderSet& colliders, ByteReader& in) {
     ColliderShape shape = now.shape;
     std::visit(RestorePose{in}, shape);
     Vec3f velocity, angular_velocity;
-    get(in, velocity);
-    get(in, angular_velocity);
+    get_vec3(in, velocity);
+    get_vec3(in, angular_velocity);
     colliders.restore_pose(i, shape, velocity, angular_velocity);
   }
 }

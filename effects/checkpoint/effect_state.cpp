@@ -4,6 +4,7 @@
 
 #include "effects/checkpoint/checkpoint_access.hpp"
 #include "effects/checkpoint/checkpoint_error.hpp"
+#include "effects/checkpoint/vec3_bytes.hpp"
 #include "effects/checkpoint/collider_poses.hpp"
 #include "effects/checkpoint/pool_state.hpp"
 #include "effects/world/effect.hpp"
@@ -12,8 +13,6 @@
 namespace plume {
 namespace {
 
-void put(ByteWriter& out, const Vec3f& v) { out.floats({v.data(), 3}); }
-void get(ByteReader& in, Vec3f& v) { in.floats({v.data(), 3}); }
 
 // BDF2's state one step back (spring meshes): its step and six columns by particle index.
 void save_history(const SpringHistory& history, ByteWriter& out) {
@@ -65,8 +64,8 @@ void CheckpointAccess::save(const Effect& e, ByteWriter& out) {
   out.u8(static_cast<std::uint8_t>(e.stage_));
   out.f64(e.time_);
   out.f64(e.anchor_time_);
-  put(out, e.placement_.position);
-  put(out, e.placement_.velocity);
+  put_vec3(out, e.placement_.position);
+  put_vec3(out, e.placement_.velocity);
   out.f64(e.placement_.start);
   out.f64(e.placement_.end);
   out.u64(e.budget_limited_);
@@ -95,8 +94,8 @@ void CheckpointAccess::restore(Effect& e, ByteReader& in) {
   if (stage > static_cast<std::uint8_t>(Effect::Stage::finished)) mismatch("an unknown stage");
   e.time_ = in.f64();
   e.anchor_time_ = in.f64();
-  get(in, e.placement_.position);
-  get(in, e.placement_.velocity);
+  get_vec3(in, e.placement_.position);
+  get_vec3(in, e.placement_.velocity);
   e.placement_.start = in.f64();
   e.placement_.end = in.f64();
   e.budget_limited_ = in.u64();
