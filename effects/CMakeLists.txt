@@ -33,6 +33,7 @@ target_sources(plume_engine PRIVATE
   world/fault_policy.cpp
   world/particle_budget.cpp
   world/world.cpp
+  world/step_clock.cpp
   world/world_impl.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/showcase_scene.cpp)
 

@@ -15,6 +15,7 @@ void CacheFrame::reset(std::string_view effect_name, double t, std::uint64_t ste
   for (std::vector<float>* column : {&x, &y, &z, &vx, &vy, &vz, &red, &green, &blue, &alpha, &size, &age}) column->clear();
   id.clear();
   layer.clear();
+  pool_index.clear();
 }
 
 void CacheFrame::append(const ParticleView& view) {
@@ -39,6 +40,7 @@ void CacheFrame::append(const ParticleView& view) {
     for (const std::size_t i : order) column.to->push_back(column.from.empty() ? column.absent : column.from[i]);
   }
   for (const std::size_t i : order) id.push_back(view.id[i]);
+  for (const std::size_t i : order) pool_index.push_back(static_cast<std::uint32_t>(i));
   layer.insert(layer.end(), order.size(), index);
   layer_start.push_back(id.size());
 }

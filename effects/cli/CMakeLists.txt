@@ -7,6 +7,7 @@ add_executable(plume
   accuracy_report.cpp
   arguments.cpp
   atomic_output_file.cpp
+  cached_frames.cpp
   check_command.cpp
   checkpoint_output.cpp
   csv_dump.cpp

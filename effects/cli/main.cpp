@@ -13,6 +13,7 @@
 
 #include <plume/scene_error.hpp>
 
+#include "effects/cache/cache_error.hpp"
 #include "effects/checkpoint/checkpoint_error.hpp"
 #include "effects/cli/accuracy_command.hpp"
 #include "effects/cli/arguments.hpp"
@@ -109,6 +110,8 @@ int main(int argc, char** argv) {
   } catch (const plume::SceneError& e) {
     return report(e.what(), kBadInput);
   } catch (const plume::CheckpointError& e) {
+    return report(e.what(), kBadInput);
+  } catch (const plume::CacheError& e) {
     return report(e.what(), kBadInput);
   } catch (const plume::cli::StopCheckpointed& e) {
     return report(e.what(), kStoppedAtCheckpoint);

@@ -38,8 +38,17 @@ std::vector<std::string> effect_names(const World& world) {
 
 }  // namespace
 
-ParticleCacheWriter::ParticleCacheWriter(fs::path folder, CacheFormat format)
+std::string cache_file_name(std::string_view effect, std::uint64_t frame, CacheFormat format) {
+  std::string number = std::to_string(frame);
+  if (number.size() < 4) number.insert(0, 4 - number.size(), '0');
+  return file_stem(effect) + "." + number + "." + std::string(extension(format));
+}
+
+ParticleCacheWriter::ParticleCacheWriter(fs::path folder, CacheFormat format, std::uint64_t steps_apart,
+                                         std::uint64_t fingerprint)
     : folder_(std::move(folder)), format_(format) {
+  frame_.steps_apart = steps_apart;
+  frame_.fingerprint = fingerprint;
   std::error_code error;
   fs::create_directories(folder_, error);
   if (error || !fs::is_directory(folder_)) {
@@ -49,9 +58,7 @@ ParticleCacheWriter::ParticleCacheWriter(fs::path folder, CacheFormat format)
 }
 
 std::string ParticleCacheWriter::file_name(std::string_view effect, std::uint64_t frame) const {
-  std::string number = std::to_string(frame);
-  if (number.size() < 4) number.insert(0, 4 - number.size(), '0');
-  return file_stem(effect) + "." + number + "." + std::string(extension(format_));
+  return cache_file_name(effect, frame, format_);
 }
 
 void ParticleCacheWriter::resume(const World& world, std::span<const double> frame_times) {

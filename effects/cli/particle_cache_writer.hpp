@@ -19,10 +19,16 @@
 
 namespace plume::cli {
 
+// The file of `effect` at cached frame `frame`: "smoke.0012.ply" (the effect's name with
+// any character but letters, digits, '-', '_' and '.' as '_').
+[[nodiscard]] std::string cache_file_name(std::string_view effect, std::uint64_t frame, CacheFormat format);
+
 class ParticleCacheWriter {
  public:
-  // Creates `folder` if it is missing; throws OutputError when it cannot.
-  ParticleCacheWriter(std::filesystem::path folder, CacheFormat format);
+  // Creates `folder` if it is missing; throws OutputError when it cannot. Frames are
+  // `steps_apart` steps apart, of the run `fingerprint` names (PLY files record both).
+  ParticleCacheWriter(std::filesystem::path folder, CacheFormat format, std::uint64_t steps_apart,
+                      std::uint64_t fingerprint);
 
   // Writes frame `frame` of every effect in `world`, as it is now. Throws OutputError.
   void write(const World& world, std::uint64_t frame);

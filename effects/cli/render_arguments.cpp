@@ -45,7 +45,7 @@ RenderQuality quality_value(std::string_view option, std::string_view text) {
 
 using Option = OptionSpec<RenderOptions>;
 
-constexpr std::array<Option, 15> kOptions = {{
+constexpr std::array<Option, 16> kOptions = {{
     {"--out", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.out = file_value(n, v); }},
     {"--frames", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.frames = frames_value(n, v); }},
     {"--duration", true,
@@ -69,6 +69,8 @@ constexpr std::array<Option, 15> kOptions = {{
     {"--resume", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.resume = file_value(n, v); }},
     {"--checkpoint", true,
      [](RenderOptions& o, std::string_view n, std::string_view v) { o.checkpoint = file_value(n, v); }},
+    {"--from-cache", true,
+     [](RenderOptions& o, std::string_view n, std::string_view v) { o.from_cache = file_value(n, v); }},
     {"--quality", true,
      [](RenderOptions& o, std::string_view n, std::string_view v) { o.quality = quality_value(n, v); }},
 }};
@@ -85,6 +87,9 @@ std::optional<RenderOptions> parse_render_arguments(std::span<const std::string_
   if (options.frames && options.duration) throw UsageError("give --frames or --duration, not both");
   if (options.frame_range && (options.video || options.contact_sheet)) {
     throw UsageError("--frame-range renders PNG frames only: --video and --contact-sheet need the whole clip");
+  }
+  if (options.from_cache && (options.resume || options.checkpoint)) {
+    throw UsageError("--from-cache simulates nothing: it takes no --resume or --checkpoint");
   }
   return options;
 }

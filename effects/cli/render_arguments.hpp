@@ -34,6 +34,7 @@ struct RenderOptions {
   std::optional<FrameRange> frame_range;     // only these frames of the clip
   std::optional<std::string> resume;         // a checkpoint at a frame boundary to start from
   std::optional<std::string> checkpoint;     // the state after the last frame rendered
+  std::optional<std::string> from_cache;     // a PLY cache folder to draw from, nothing simulated
   RenderQuality quality = RenderQuality::final;  // draft: no float target, no bloom
 };
 

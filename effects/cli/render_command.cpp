@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <numeric>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -18,8 +19,10 @@
 
 #include <plume/world.hpp>
 
+#include "effects/cache/cache_error.hpp"
 #include "effects/checkpoint/checkpoint.hpp"
 #include "effects/cli/atomic_output_file.hpp"
+#include "effects/cli/cached_frames.hpp"
 #include "effects/cli/clip_length.hpp"
 #include "effects/cli/checkpoint_output.hpp"
 #include "effects/cli/render_progress.hpp"
@@ -36,6 +39,7 @@
 #include "effects/scene/scene_data.hpp"
 #include "effects/scene/showcase_scene.hpp"
 #include "effects/scene/text_file.hpp"
+#include "effects/world/step_clock.hpp"
 
 namespace plume::cli {
 namespace {
@@ -129,6 +133,46 @@ std::uint64_t frames_done(const World& world, double fps, const std::string& fil
   return static_cast<std::uint64_t>(whole);
 }
 
+// The step each frame [0, last] of the render ends on: the World's advance() pays 1/fps
+// of time a frame in whole steps, the fraction carried (step_clock.hpp).
+std::vector<std::uint64_t> frame_end_steps(std::uint64_t last, double frame_dt, double dt, int steps_per_frame) {
+  std::vector<std::uint64_t> ends;
+  double pending = 0.0, dropped = 0.0;
+  std::uint64_t step = 0;
+  for (std::uint64_t i = 0; i <= last; ++i) {
+    step += pay_steps(pending, dropped, frame_dt, dt, static_cast<std::size_t>(steps_per_frame));
+    ends.push_back(step);
+  }
+  return ends;
+}
+
+// A cache holds the frames the render needs when each ends on a cached step, and each
+// effect's file of it is there; checked before any work.
+void check_cache_covers(const CachedFrames& cache, const World& world, const FrameRange& range,
+                        const std::vector<std::uint64_t>& ends, const std::string& folder, double fps) {
+  std::uint64_t spacing = 0;  // the steps apart every frame of the range is
+  for (std::uint64_t i = range.first; i <= range.last; i += range.every) spacing = std::gcd(spacing, ends[i]);
+  for (std::uint64_t i = range.first; i <= range.last; i += range.every) {
+    if (ends[i] % cache.steps_apart() != 0) {
+      char times[160];
+      std::snprintf(times, sizeof times, "a frame every %llu steps (%.6g s), but frames at %.6g fps end on step %llu",
+                    static_cast<unsigned long long>(cache.steps_apart()),
+                    static_cast<double>(cache.steps_apart()) * world.dt(), fps, static_cast<unsigned long long>(ends[i]));
+      throw CacheError("--from-cache: cache \"" + folder + "\" holds " + times + " (frame " + std::to_string(i) +
+                       "): cache with --cache-every " + std::to_string(spacing) + " (or a divisor of it)");
+    }
+    for (std::size_t slot = 0; slot < world.slot_count(); ++slot) {
+      const std::filesystem::path file =
+          cache.file(std::string(world.slot_stats(slot).name), ends[i] / cache.steps_apart());
+      std::error_code error;
+      if (!fs::exists(file, error)) {
+        throw CacheError("--from-cache: cache \"" + file.string() + "\" is missing: frame " + std::to_string(i) +
+                         " of this render needs it (step " + std::to_string(ends[i]) + ")");
+      }
+    }
+  }
+}
+
 void print_summary(std::FILE* out, const RenderOptions& options, const FrameNames& names, const FrameRange& range,
                    double fps, const Totals& totals, double wall, int threads) {
   const std::uint64_t frames = frames_in(range);
@@ -208,7 +252,7 @@ void render(const RenderOptions& options, std::FILE* out) {
   const auto steps_per_frame = static_cast<int>(std::min(1e6, std::ceil(frame_dt / scene.dt()))) + 1;
   World world(std::move(scene), {.threads = threads, .max_steps_per_advance = steps_per_frame});
   std::uint64_t state_fingerprint = 0;
-  if (options.resume || options.checkpoint) {
+  if (options.resume || options.checkpoint || options.from_cache) {
     const std::string text =
         options.scene ? read_text_file(*options.scene, "scene") : std::string(showcase_scene_text());
     state_fingerprint = run_fingerprint(text, world, seed);
@@ -224,6 +268,16 @@ void render(const RenderOptions& options, std::FILE* out) {
     }
   }
 
+  // From a cache, nothing is simulated: each frame's particles are read at the step it ends on.
+  std::optional<CachedFrames> cache;
+  std::vector<std::uint64_t> frame_ends;
+  if (options.from_cache) {
+    cache.emplace(world, *options.from_cache, state_fingerprint);
+    frame_ends = frame_end_steps(range.last, frame_dt, world.dt(), steps_per_frame);
+    check_cache_covers(*cache, world, range, frame_ends, *options.from_cache, fps);
+    first_frame = range.first;
+  }
+
   // Declared after the staging folder, so its jobs end before the folder is cleaned up.
   const int pipeline_threads = threads == 0 ? tbb::info::default_concurrency() : threads;
   FramePipeline pipeline(threads, kFramesInFlightPerThread * static_cast<std::size_t>(pipeline_threads));
@@ -236,16 +290,24 @@ void render(const RenderOptions& options, std::FILE* out) {
   for (std::uint64_t i = first_frame; i <= range.last; ++i) {
     stop_if_requested();
     auto t = Clock::now();
-    world.advance(frame_dt);
-    stop_on_fault(world, faults_seen);
+    RenderScene frame_scene = render_scene_of(world);
+    if (cache) {
+      if (!range.contains(i)) continue;
+      frame_scene.layers = cache->at_step(frame_ends[i]);
+    } else {
+      world.advance(frame_dt);
+      stop_on_fault(world, faults_seen);
+      frame_scene = render_scene_of(world);
+    }
     totals.simulate += seconds_since(t);
     if (!range.contains(i)) continue;
-    totals.last_particles = world.alive();
+    totals.last_particles = 0;
+    for (const ParticleView& layer : frame_scene.layers) totals.last_particles += layer.count;
     totals.peak_particles = std::max(totals.peak_particles, totals.last_particles);
 
     t = Clock::now();
     const Image* image = nullptr;
-    arena.execute([&] { image = &renderer.render(render_scene_of(world)); });
+    arena.execute([&] { image = &renderer.render(frame_scene); });
     totals.draw += seconds_since(t);
 
     t = Clock::now();

@@ -131,7 +131,7 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
                                                                            tbb::info::default_concurrency())));
   World world(std::move(scene), world_options);
   std::uint64_t state_fingerprint = 0;
-  if (options.checkpoint || options.resume) {
+  if (options.checkpoint || options.resume || options.cache) {
     state_fingerprint = run_fingerprint(read_text_file(options.scene, "scene"), world, seed);
   }
   if (options.resume) restore_checkpoint(world, *options.resume, state_fingerprint);
@@ -142,9 +142,11 @@ void simulate(const SimulateOptions& options, std::FILE* out) {
   if (dump_file) dump.emplace(dump_file->stream(), *options.dump);
   const std::uint64_t every = options.dump_every.value_or(0);
   if (dump && every != 0) dump->write_state(world);
-  std::optional<ParticleCacheWriter> cache;
-  if (options.cache) cache.emplace(*options.cache, options.cache_format.value_or(CacheFormat::vdb));
   const std::uint64_t cache_every = cache_interval(options, world);
+  std::optional<ParticleCacheWriter> cache;
+  if (options.cache) {
+    cache.emplace(*options.cache, options.cache_format.value_or(CacheFormat::vdb), cache_every, state_fingerprint);
+  }
   if (cache && options.resume) {
     cache->resume(world, frame_times((world.steps_taken() + cache_every - 1) / cache_every, cache_every, world.dt()));
   }

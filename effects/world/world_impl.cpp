@@ -14,6 +14,7 @@
 #include "effects/scene/float3_conversion.hpp"
 #include "effects/world/camera_view.hpp"
 #include "effects/world/pool_view.hpp"
+#include "effects/world/step_clock.hpp"
 #include "systems/mechanical_energy.hpp"
 #include "systems/numerical_guard.hpp"
 
@@ -82,10 +83,6 @@ void check_trigger(std::string_view effect, Vec3f position, const TriggerOverrid
     fail("rate_scale must be a finite number >= 0, got " + std::to_string(overrides.rate_scale));
   }
 }
-
-// A frame that is a whole number of steps computes as a whisker less (1/60 over 1/240 is
-// 3.9999999999999996); owing that whisker would put each frame's last step off a frame.
-constexpr double kStepTolerance = 1e-9;
 
 }  // namespace
 
@@ -440,18 +437,9 @@ std::size_t WorldImpl::advance(double frame_dt) {
   }
   begin_events();
   update_culling();
-  pending_ += frame_dt;
-  const double owed = std::floor(pending_ / dt_ + kStepTolerance);
-  const auto cap = static_cast<double>(options_.max_steps_per_advance);
-  const std::size_t steps = static_cast<std::size_t>(std::min(owed, cap));
+  const std::size_t steps =
+      pay_steps(pending_, dropped_, frame_dt, dt_, static_cast<std::size_t>(options_.max_steps_per_advance));
   for (std::size_t i = 0; i < steps; ++i) step_once();
-  pending_ = std::max(0.0, pending_ - static_cast<double>(steps) * dt_);
-  if (owed > cap) {
-    // Keep the fraction of a step owed; drop the whole steps beyond the cap.
-    const double dropped = (owed - cap) * dt_;
-    dropped_ += dropped;
-    pending_ = std::max(0.0, pending_ - dropped);
-  }
   update_views();
   events_seen_ = events_.size();
   return steps;
