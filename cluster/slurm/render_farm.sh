@@ -5,10 +5,12 @@
 # submits three jobs and prints their ids:
 #   plume-check   validates the scene (bad input stops the farm before any frame), learns
 #                 the clip's length from `plume check`, and simulates the scene once into
-#                 a particle cache, OUT/cache, for other tools (Houdini, Blender);
+#                 a PLY particle cache, OUT/cache, checkpointed so that a requeued try
+#                 resumes (simulate_cache.sh);
 #   plume-render  a job array, task i rendering frames i*K .. i*K+K-1 (SLURM_ARRAY_TASK_ID)
-#                 with `plume render --frame-range` (render_chunk.sh): each frame has the
-#                 bytes it has in a single-machine render;
+#                 from that cache with `plume render --from-cache --frame-range`
+#                 (render_chunk.sh), simulating nothing: each frame has the bytes it has in
+#                 a single-machine render;
 #   plume-encode  once every task is done, the frames gathered into OUT/frames and encoded
 #                 into OUT/clip.mp4 with ffmpeg (encode_clip.sh).
 # Each runs through farm_task.sh: bad input (status 2) is not retried, faults are
@@ -18,6 +20,7 @@
 #   PLUME_RENDER_OPTIONS   options for every chunk, e.g. "--size 1280x720"
 #   PLUME_FARM_THREADS     CPUs per task (default 2)
 #   PLUME_FARM_RETRIES     requeues per job after a fault (default 2)
+#   PLUME_FARM_CHECKPOINT_EVERY  steps between the simulation's checkpoints (default 240)
 #   PLUME_SBATCH_OPTIONS   options for every sbatch, e.g. "--partition=render --account=fx"
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -47,7 +50,7 @@ submit() {
 export PLUME_FARM_RETRIES=${PLUME_FARM_RETRIES:-2}
 
 check=$(submit --job-name=plume-check --output="$out/logs/check.log" --wrap \
-  "'$here/farm_task.sh' '$plume' simulate '$scene' --threads $threads --cache '$out/cache'")
+  "'$here/farm_task.sh' '$here/simulate_cache.sh' '$plume' '$scene' '$out' $threads")
 
 render=$(submit --job-name=plume-render --dependency=afterok:"$check" --array=0-$((tasks - 1)) \
   --output="$out/logs/render-%a.log" \

@@ -43,8 +43,9 @@ void ColliderSet::settle() noexcept {
 
 // The broad phase is rebuilt before the next step from the pose, as after any change.
 void ColliderSet::restore_pose(std::size_t i, const ColliderShape& shape, const Vec3f& velocity,
-                               const Vec3f& angular_velocity) {
+                               const Vec3f& angular_velocity, const Vec3f& placed) {
   colliders_[i].shape = shape;
+  placed_[i] = placed;
   colliders_[i].velocity = velocity;
   colliders_[i].angular_velocity = angular_velocity;
   dirty_ = true;

@@ -35,8 +35,12 @@ class ColliderSet {
   // effect's blueprint), where a collider is placed is where it starts, not a motion.
   void settle() noexcept;
 
-  // Sets collider i's shape (its pose) and motion as a checkpoint held them, between steps.
-  void restore_pose(std::size_t i, const ColliderShape& shape, const Vec3f& velocity, const Vec3f& angular_velocity);
+  // Sets collider i's shape (its pose), motion and jump placed since the last step as a
+  // checkpoint held them, between steps.
+  void restore_pose(std::size_t i, const ColliderShape& shape, const Vec3f& velocity, const Vec3f& angular_velocity,
+                    const Vec3f& placed);
+  // Collider i's jump by place() since the last step, which the next step counts as motion.
+  [[nodiscard]] const Vec3f& placed(std::size_t i) const noexcept { return placed_[i]; }
 
   // Moves the kinematic colliders through a step of h seconds, before the step.
   void advance(float h);

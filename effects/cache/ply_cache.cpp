@@ -7,11 +7,13 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "effects/cache/cache_error.hpp"
+#include "effects/checkpoint/fnv1a.hpp"
 
 namespace plume {
 namespace {
@@ -39,8 +41,38 @@ std::vector<std::vector<float>*> float_columns(CacheFrame& f) {
   return {&f.x, &f.y, &f.z, &f.vx, &f.vy, &f.vz, &f.red, &f.green, &f.blue, &f.alpha, &f.size, &f.age};
 }
 
-// The header as write_ply lays it out, line by line; read_ply compares against it.
-std::string header_of(const CacheFrame& frame) {
+// Row i as its vertex bytes, at `at`; returns the end.
+char* put_vertex(const CacheFrame& frame, std::size_t i, char* at) {
+  for (const std::vector<float>* column : {&frame.x, &frame.y, &frame.z, &frame.vx, &frame.vy, &frame.vz, &frame.red,
+                                           &frame.green, &frame.blue, &frame.alpha, &frame.size, &frame.age}) {
+    at = put(at, (*column)[i]);
+  }
+  at = put(at, static_cast<double>(frame.id[i]));
+  at = put(at, frame.layer[i]);
+  return put(at, frame.pool_index[i]);
+}
+
+// Calls `use` with the vertex bytes in blocks, so a million particles need no second
+// copy of the frame.
+template <class Use>
+void for_each_block(const CacheFrame& frame, Use use) {
+  constexpr std::size_t kBlockRows = 4096;
+  std::vector<char> block(kBlockRows * kVertexBytes);
+  for (std::size_t first = 0; first < frame.rows(); first += kBlockRows) {
+    const std::size_t last = std::min(frame.rows(), first + kBlockRows);
+    char* at = block.data();
+    for (std::size_t i = first; i < last; ++i) at = put_vertex(frame, i, at);
+    use(std::span<const char>(block.data(), static_cast<std::size_t>(at - block.data())));
+  }
+}
+
+std::uint64_t fnv1a_chars(std::span<const char> bytes, std::uint64_t h) {
+  return fnv1a(std::string_view(bytes.data(), bytes.size()), h);
+}
+
+// The header as write_ply lays it out, line by line, with the FNV-1a hash of the vertex
+// bytes (a damaged particle is found); read_ply compares against it.
+std::string header_of(const CacheFrame& frame, std::uint64_t checksum) {
   std::string header = "ply\nformat binary_little_endian 1.0\n";
   char line[160];
   std::snprintf(line, sizeof line, "comment plume cache step %llu time %.17g\n",
@@ -48,6 +80,8 @@ std::string header_of(const CacheFrame& frame) {
   header += "comment effect " + frame.effect + "\n" + line;
   std::snprintf(line, sizeof line, "comment plume run every %llu fingerprint %016llx\n",
                 static_cast<unsigned long long>(frame.steps_apart), static_cast<unsigned long long>(frame.fingerprint));
+  header += line;
+  std::snprintf(line, sizeof line, "comment plume checksum %016llx\n", static_cast<unsigned long long>(checksum));
   header += line;
   for (std::size_t l = 0; l < frame.layers.size(); ++l) {
     header += "comment layer " + std::to_string(l) + " " + frame.layers[l] + "\n";
@@ -74,26 +108,12 @@ bool number(std::string_view text, T& value, int base = 10) {
 }  // namespace
 
 void write_ply(const CacheFrame& frame, std::FILE* out) {
-  const std::string header = header_of(frame);
+  // The checksum goes first, in the header: the rows are laid out twice, hashed, then written.
+  std::uint64_t checksum = kFnvOffset;
+  for_each_block(frame, [&](std::span<const char> bytes) { checksum = fnv1a_chars(bytes, checksum); });
+  const std::string header = header_of(frame, checksum);
   std::fwrite(header.data(), 1, header.size(), out);
-
-  // Rows in blocks, so a million particles need no second copy of the frame.
-  constexpr std::size_t kBlockRows = 4096;
-  std::vector<char> block(kBlockRows * kVertexBytes);
-  for (std::size_t first = 0; first < frame.rows(); first += kBlockRows) {
-    const std::size_t last = std::min(frame.rows(), first + kBlockRows);
-    char* at = block.data();
-    for (std::size_t i = first; i < last; ++i) {
-      for (const std::vector<float>* column : {&frame.x, &frame.y, &frame.z, &frame.vx, &frame.vy, &frame.vz, &frame.red,
-                                               &frame.green, &frame.blue, &frame.alpha, &frame.size, &frame.age}) {
-        at = put(at, (*column)[i]);
-      }
-      at = put(at, static_cast<double>(frame.id[i]));
-      at = put(at, frame.layer[i]);
-      at = put(at, frame.pool_index[i]);
-    }
-    std::fwrite(block.data(), 1, static_cast<std::size_t>(at - block.data()), out);
-  }
+  for_each_block(frame, [&](std::span<const char> bytes) { std::fwrite(bytes.data(), 1, bytes.size(), out); });
 }
 
 void read_ply(const std::filesystem::path& path, CacheFrame& frame) {
@@ -111,6 +131,7 @@ void read_ply(const std::filesystem::path& path, CacheFrame& frame) {
   // write_ply writes for them, so any other layout or a damaged line is refused.
   frame.reset("", 0.0, 0);
   std::size_t vertices = 0;
+  std::uint64_t checksum = 0;
   std::string_view header(bytes.data(), end);
   while (!header.empty()) {
     const std::size_t newline = header.find('\n');
@@ -134,6 +155,8 @@ void read_ply(const std::filesystem::path& path, CacheFrame& frame) {
           !number(rest.substr(space + 13), frame.fingerprint, 16)) {
         refuse("a damaged header line \"" + std::string(line) + "\"");
       }
+    } else if (after(line, "comment plume checksum ", rest)) {
+      if (!number(rest, checksum, 16)) refuse("a damaged header line \"" + std::string(line) + "\"");
     } else if (after(line, "comment layer ", rest)) {
       const std::size_t space = rest.find(' ');
       if (space == std::string_view::npos || frame.layers.size() >= 255) refuse("a damaged layer line");
@@ -152,11 +175,14 @@ void read_ply(const std::filesystem::path& path, CacheFrame& frame) {
   frame.id.resize(vertices);
   frame.layer.resize(vertices);
   frame.pool_index.resize(vertices);
-  if (std::string_view(bytes.data(), data) != header_of(frame)) {
+  if (std::string_view(bytes.data(), data) != header_of(frame, checksum)) {
     refuse("not a Plume PLY cache of this version (its header differs from the one Plume writes)");
   }
   if (bytes.size() - data != vertices * kVertexBytes) {
     refuse(std::to_string(bytes.size() - data - vertices * kVertexBytes) + " bytes after the last particle");
+  }
+  if (fnv1a_chars(std::span<const char>(bytes.data() + data, bytes.size() - data), kFnvOffset) != checksum) {
+    refuse("damaged: its particles do not match the header's checksum");
   }
 
   const char* at = bytes.data() + data;

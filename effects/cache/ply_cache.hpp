@@ -4,8 +4,8 @@
 // size (m), age (s), a double id (the spawn serial; exact below 2^53), a uchar layer,
 // whose names the header's comments give ("comment layer 0 sparks"), and a uint
 // pool_index (the particle's place in its layer's pool, the order Plume draws in). The
-// header's comments also carry the step and time, the steps between cached frames and the
-// run's fingerprint, so that `plume render --from-cache` can check what it reads.
+// header's comments also carry the step and time, the steps between cached frames, the
+// run's fingerprint and a checksum (FNV-1a 64) of the particles' bytes, so that `plume render --from-cache` can check what it reads.
 #include <cstdio>
 #include <filesystem>
 

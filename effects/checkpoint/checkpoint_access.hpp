@@ -10,7 +10,8 @@
 //   Effect: stage, clock, emitter anchor and placement (moved or triggered emitters),
 //          counters; per layer its random stream's seed, its emission clock (rate and the
 //          fraction owed) and, while it holds one, its system: clock, pool (pool_state.hpp),
-//          the implicit solver's warm start on springs, and its colliders' poses.
+//          the implicit solver's warm start on springs, and its colliders' poses and the jumps
+//          move_collider placed since the last step.
 // Not kept: timings, the fault history, and what each step rebuilds before it reads it (force
 // accumulators, neighbour and collider grids, fluid densities, the deaths a step records for
 // its own bursts).

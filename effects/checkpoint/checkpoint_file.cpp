@@ -60,6 +60,10 @@ std::span<const std::uint8_t> checked_payload(const std::filesystem::path& file,
            std::to_string(kCheckpointVersion) + "); resume it with the Plume that wrote it");
   }
   if (version == 0) refuse("format version 0 is not one Plume writes (damaged)");
+  if (version < kCheckpointVersion) {
+    refuse("format version " + std::to_string(version) + " is older than this Plume reads (" +
+           std::to_string(kCheckpointVersion) + "); resume it with the Plume that wrote it");
+  }
   const std::uint32_t header_bytes = header.u32();
   const std::uint64_t file_fingerprint = header.u64();
   const std::uint64_t payload_bytes = header.u64();

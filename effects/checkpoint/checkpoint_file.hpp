@@ -21,7 +21,8 @@
 
 namespace plume {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+// 2: colliders' placements since the last step (World::move_collider) are kept.
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 inline constexpr std::size_t kCheckpointHeaderBytes = 40;
 
 // The file's bytes: the header for `payload` and `fingerprint`, then the payload.

@@ -50,11 +50,13 @@ struct RestorePose {
 
 void save_collider_poses(const ColliderSet& colliders, ByteWriter& out) {
   out.u64(colliders.colliders().size());
-  for (const Collider& c : colliders.colliders()) {
+  for (std::size_t i = 0; i < colliders.colliders().size(); ++i) {
+    const Collider& c = colliders.colliders()[i];
     out.u8(static_cast<std::uint8_t>(c.shape.index()));
     std::visit(SavePose{out}, c.shape);
     put_vec3(out, c.velocity);
     put_vec3(out, c.angular_velocity);
+    put_vec3(out, colliders.placed(i));  // a move_collider jump the next step has yet to make
   }
 }
 
@@ -69,10 +71,11 @@ void restore_collider_poses(ColliderSet& colliders, ByteReader& in) {
     if (in.u8() != now.shape.index()) throw CheckpointError("a collider of another shape: not this scene's state");
     ColliderShape shape = now.shape;
     std::visit(RestorePose{in}, shape);
-    Vec3f velocity, angular_velocity;
+    Vec3f velocity, angular_velocity, placed;
     get_vec3(in, velocity);
     get_vec3(in, angular_velocity);
-    colliders.restore_pose(i, shape, velocity, angular_velocity);
+    get_vec3(in, placed);
+    colliders.restore_pose(i, shape, velocity, angular_velocity, placed);
   }
 }
 

@@ -31,6 +31,11 @@ CachedFrames::CachedFrames(const World& world, fs::path folder, std::uint64_t fi
   }
   if (effects_.empty()) return;
   const fs::path first = file(effects_.front().name, 0);
+  std::error_code error;
+  if (!fs::exists(first, error)) {
+    throw CacheError("cache \"" + first.string() + "\" is missing: \"" + folder_.string() +
+                     "\" is not a PLY cache of this scene (plume simulate SCENE --cache DIR --cache-format ply)");
+  }
   read_ply(first, frame_);
   if (frame_.fingerprint != fingerprint_) {
     throw CacheError("cache \"" + first.string() +

@@ -185,7 +185,12 @@ void print_summary(std::FILE* out, const RenderOptions& options, const FrameName
                                            ? "final (float target, bloom, filmic tone map)"
                                            : "draft (8-bit, no bloom)");
   std::fprintf(out, "particles  %zu in the last frame, %zu at most\n", totals.last_particles, totals.peak_particles);
-  std::fprintf(out, "simulate   %.2f ms per frame\n", per_frame(totals.simulate));
+  if (options.from_cache) {
+    std::fprintf(out, "cache      %s: %.2f ms per frame read, nothing simulated\n", options.from_cache->c_str(),
+                 per_frame(totals.simulate));
+  } else {
+    std::fprintf(out, "simulate   %.2f ms per frame\n", per_frame(totals.simulate));
+  }
   std::fprintf(out, "render     %.2f ms per frame (draw and read back %.2f, video and hand-off %.2f)\n",
                per_frame(totals.draw + totals.write), per_frame(totals.draw), per_frame(totals.write));
   std::fprintf(out, "png        %.2f ms per frame, compressed and written beside the drawing\n",
@@ -288,6 +293,20 @@ void render(const RenderOptions& options, std::FILE* out) {
   std::size_t faults_seen = 0;
   std::uint64_t drawn = 0;
   for (std::uint64_t i = first_frame; i <= range.last; ++i) {
+    // Asked to stop with a checkpoint to write: the frames drawn so far appear, the
+    // checkpoint holds the state at their end, and the range goes on from frame i (status 4).
+    if (options.checkpoint && stop_signal() != 0) {
+      pipeline.finish();
+      for (std::uint64_t j = range.first; j < i; j += range.every) staging.publish(names.file_name(j));
+      write_checkpoint(*options.checkpoint, world, state_fingerprint);
+      const std::uint64_t next =
+          i <= range.first ? range.first : range.first + (i - range.first + range.every - 1) / range.every * range.every;
+      const std::string rest = std::to_string(next) + "-" + std::to_string(range.last);
+      throw StopCheckpointed("stopped by " + signal_name(stop_signal()) + " at frame " + std::to_string(i) +
+                             "; checkpoint \"" + *options.checkpoint + "\" holds it (resume with --resume " +
+                             *options.checkpoint + " --frame-range " + rest +
+                             (range.every > 1 ? "x" + std::to_string(range.every) : "") + ")");
+    }
     stop_if_requested();
     auto t = Clock::now();
     RenderScene frame_scene = render_scene_of(world);

@@ -65,8 +65,17 @@ CONF
 local_slurm_stop() {
   local dir=${LOCAL_SLURM_DIR:-}
   [ -n "$dir" ] || return 0
-  local pidfile
+  local pidfile pid pids=() tries
   for pidfile in "$dir/slurmd.pid" "$dir/slurmctld.pid" "$dir/munge/munged.pid"; do
-    [ -f "$pidfile" ] && kill "$(cat "$pidfile")" 2>/dev/null || true
+    [ -f "$pidfile" ] || continue
+    pid=$(cat "$pidfile")
+    kill "$pid" 2>/dev/null && pids+=("$pid")
+  done
+  # slurmctld saves its state as it stops: wait for it (up to 10 s), so the folder can go.
+  for pid in "${pids[@]}"; do
+    for ((tries = 0; tries < 100; tries++)); do
+      kill -0 "$pid" 2>/dev/null || break
+      sleep 0.1
+    done
   done
 }

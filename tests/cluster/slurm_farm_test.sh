@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The render farm recipe (cluster/slurm/render_farm.sh) on a one-node Slurm cluster started
 # here (tests/cluster/local_slurm.sh):
-#   1. a farm render of a small scene in chunks has exactly the frames of a single-machine
-#      render, byte for byte, and an MP4 of every frame;
+#   1. a farm render of a small scene in chunks, drawn from the simulate job's cache, has
+#      exactly the frames of a single-machine render, byte for byte, and an MP4 of every frame;
 #   2. a chunk that meets a fault (status 1, once) is requeued and the clip still completes;
 #   3. bad input is not retried: a scene that does not load stops the farm before anything
 #      is queued, and a chunk that exits 2 fails at once and cancels the encode.
@@ -88,6 +88,9 @@ farm clean
 grep -q "15 frames at 30 fps in 4 tasks of 4" "$scratch/clean.submitted" || fail "$(cat "$scratch/clean.submitted")"
 same_frames_as_single clean
 [ -n "$(ls "$scratch/clean/cache")" ] || fail "the check job wrote no particle cache"
+for log in "$scratch"/clean/logs/render-*.log; do
+  grep -q "^cache      .*clean/cache" "$log" || fail "$(basename "$log"): the chunk did not draw from the cache"
+done
 
 echo "slurm farm test ($SECONDS s): a fault in one chunk is retried"
 cat >"$scratch/faulty_plume.sh" <<SH

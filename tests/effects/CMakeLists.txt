@@ -58,6 +58,7 @@ plume_test_binary(plume_effects_tests
   checkpoint/world_checkpoint_test.cpp
   cli/checkpoint_cli_test.cpp
   cli/frame_range_cli_test.cpp
+  cli/render_from_cache_test.cpp
   scene/showcase_scene_test.cpp
   render/clip_renderer_test.cpp
   render/contact_sheet_test.cpp

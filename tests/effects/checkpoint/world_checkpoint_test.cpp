@@ -169,6 +169,34 @@ TEST(WorldCheckpointClock, PendingTimeIsKept) {
   EXPECT_EQ(resumed.steps_taken(), whole.steps_taken());
 }
 
+// World::move_collider's jump counts as the next step's motion, so a checkpoint between the
+// move and that step holds it: a bat jumping up through a drop lifts the drop onto its top
+// face after a resume as in one run (without the jump the drop, nearer the bottom face,
+// would be pushed out below).
+TEST(WorldCheckpointColliders, AJumpPlacedBeforeTheCheckpointIsMadeAfterIt) {
+  const auto build = [] {
+    return World(parse_scene(R"({"colliders": [
+        {"type": "box", "name": "bat", "centre": [0, -5, 0], "half_extents": [2, 0.1, 2], "restitution": 0}],
+      "effects": [{"type": "particles", "particles": [{"x": [0, 0.5, 0], "v": [0, 0, 0]}]}]})", "bat.json"),
+                 {.threads = 1});
+  };
+  const auto jump = [](World& world) { return world.move_collider(world.find_collider("bat"), {0.0f, 0.58f, 0.0f}); };
+  World whole = build();
+  run(whole, 3);
+  ASSERT_TRUE(jump(whole));
+  run(whole, 4);
+  ASSERT_EQ(whole.particles().size(), 1u);
+  EXPECT_NEAR(whole.particles()[0].y[0], 0.68f, 1e-3f) << "the jump lifted the drop onto the bat's top face";
+
+  World first = build();
+  run(first, 3);
+  ASSERT_TRUE(jump(first));
+  World resumed = build();
+  restore_checkpoint(resumed, "test.ckpt", checkpoint_bytes(first, kFingerprint), kFingerprint);
+  run(resumed, 4);
+  EXPECT_EQ(resumed.state_hash(), whole.state_hash());
+}
+
 // A checkpoint of one scene does not restore into another, even under the right fingerprint.
 TEST(WorldCheckpointMismatch, AnotherScenesStateIsRefused) {
   World smoke = built("smoke.json", 1);
