@@ -6,7 +6,6 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <span>
 #include <string>
 #include <string_view>
@@ -120,10 +119,13 @@ void read_ply(const std::filesystem::path& path, CacheFrame& frame) {
   const auto refuse = [&](const std::string& what) -> void {
     throw CacheError("cache \"" + path.string() + "\": " + what);
   };
-  std::ifstream in(path, std::ios::binary);
+  // The whole file in one read, its size asked first (a frame is megabytes).
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) refuse(std::string("cannot be read: ") + std::strerror(errno));
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) refuse("cannot be read");
+  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!in || in.peek() != std::char_traits<char>::eof()) refuse("cannot be read whole");
   const std::size_t end = bytes.find("end_header\n");
   if (bytes.rfind("ply\n", 0) != 0 || end == std::string::npos) refuse("not a Plume PLY cache (no PLY header)");
 
