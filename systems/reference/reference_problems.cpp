@@ -6,6 +6,7 @@
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "core/counting_system.hpp"
@@ -41,10 +42,13 @@ auto odeint_rhs(System& sys) {
   };
 }
 
-// Out of line, as Plume's fixed-step loops are (run_fixed_steps), so both are optimised alike.
+// Out of line and flattened, as Plume's explicit fixed-step loops are (run_flattened_steps),
+// so both are optimised alike. The stepper holds only its stages' scratch, sized on its first
+// step: one per problem (and so per dimension) and thread is kept between runs, as Plume's
+// workspace is (kept_workspace), so neither side's time is its first step's allocations.
 template <class System>
-[[gnu::noinline]] void run_odeint_rk4(System& sys, std::size_t steps, double h) {
-  OdeintRk4 stepper;
+[[gnu::noinline, gnu::flatten]] void run_odeint_rk4(System& sys, std::size_t steps, double h) {
+  thread_local OdeintRk4 stepper;
   Vector x;
   sys.get_state(x);
   double t = sys.time();
@@ -57,11 +61,23 @@ template <class System>
   sys.set_time(t);
 }
 
+using OdeintControlledDopri5 = odeint::result_of::make_controlled<OdeintDopri5>::type;
+
 // Odeint's integrate_adaptive loop, counting rejections, from the first step Plume's own
-// adaptive solver would take. Returns false when it did not reach t_end.
+// adaptive solver would take. Returns false when it did not reach t_end. The controlled
+// stepper is kept between runs at the same tolerance on the same problem, as Plume's
+// workspace is (kept_workspace), and reset at the start of each: its only memory of a run is
+// the first-same-as-last slope, which reset() discards.
 template <class System>
 bool run_odeint_dopri5(System& sys, double t_end, double tolerance, SolverWorkspace<Vector>& w, RunOutcome& out) {
-  auto stepper = odeint::make_controlled(tolerance, tolerance, OdeintDopri5());
+  thread_local std::optional<OdeintControlledDopri5> kept;
+  thread_local double kept_tolerance = 0.0;
+  if (!kept || kept_tolerance != tolerance) {
+    kept.emplace(odeint::make_controlled(tolerance, tolerance, OdeintDopri5()));
+    kept_tolerance = tolerance;
+  }
+  OdeintControlledDopri5& stepper = *kept;
+  stepper.reset();
   Vector x, slope;
   sys.get_state(x);
   slope.resize(x.size());
@@ -95,12 +111,35 @@ template <class System, class Step>
   for (; taken < steps; ++taken) one_step(sys, h, w);
 }
 
+// The same loop flattened, for the explicit methods: everything their step calls (the
+// system, the workspace's states, the algebra's combinations, Eigen's loops) is inlined, as
+// the compiler does with Odeint's header-only stepper; on states of a few entries a call
+// costs as much as the arithmetic it makes. The implicit methods keep the plain loop: their
+// Newton solves would make it large and slow to compile for no gain.
+template <class System, class Step>
+[[gnu::noinline, gnu::flatten]] void run_flattened_steps(System& sys, std::size_t steps, double h,
+                                                         SolverWorkspace<typename System::State>& w, Step one_step,
+                                                         std::size_t& taken) {
+  for (; taken < steps; ++taken) one_step(sys, h, w);
+}
+
+// The workspace of the explicit runs on one problem, fixed-step and adaptive, kept between
+// runs as a game keeps its solver's between frames: it holds only stage states, which every
+// step writes before it reads them, so a run's result does not depend on the runs before
+// it. The implicit runs take a fresh workspace each (their scratch holds history).
+template <class Problem>
+SolverWorkspace<typename Problem::State>& kept_workspace() {
+  thread_local SolverWorkspace<typename Problem::State> w;
+  return w;
+}
+
 template <class Problem>
 RunOutcome run_problem(Problem problem, const AccuracyMethod& method, const RunSettings& settings) {
   using State = typename Problem::State;
   RunOutcome out;
   CountingSystem counted(problem);
   SolverWorkspace<State> w;
+  SolverWorkspace<State>& kept = kept_workspace<Problem>();
   const double h = settings.t_end / static_cast<double>(settings.steps);
   bool finished = true;
   try {
@@ -109,21 +148,25 @@ RunOutcome run_problem(Problem problem, const AccuracyMethod& method, const RunS
         // The method is chosen once, outside the loop, as in Odeint's loop: the time
         // measured is the integrator's, not a choice made again every step.
         with_integrator(method.integrator, [&](auto integrator) {
-          run_fixed_steps(
-              counted, settings.steps, h, w,
-              [](auto& sys, double dt, auto& ws) { step<decltype(integrator)::value>(sys, dt, ws); }, out.steps);
+          constexpr Integrator m = decltype(integrator)::value;
+          const auto one_step = [](auto& sys, double dt, auto& ws) { step<m>(sys, dt, ws); };
+          if constexpr (m == Integrator::implicit_euler || m == Integrator::bdf2) {
+            run_fixed_steps(counted, settings.steps, h, w, one_step, out.steps);
+          } else {
+            run_flattened_steps(counted, settings.steps, h, kept, one_step, out.steps);
+          }
         });
         break;
       case AccuracyMethod::Kind::tableau:
-        run_fixed_steps(
-            counted, settings.steps, h, w,
+        run_flattened_steps(
+            counted, settings.steps, h, kept,
             [&](auto& sys, double dt, auto& ws) { explicit_runge_kutta_step(method.tableau, sys, dt, ws); }, out.steps);
         break;
       case AccuracyMethod::Kind::adaptive: {
         AdaptiveOptions options;
         options.absolute_tolerance = options.relative_tolerance = settings.tolerance;
         options.max_steps = kMaxAdaptiveSteps;
-        const AdaptiveResult r = integrate_adaptive(method.tableau, counted, settings.t_end, options, w);
+        const AdaptiveResult r = integrate_adaptive(method.tableau, counted, settings.t_end, options, kept);
         out.steps = r.accepted;
         out.rejected = r.rejected;
         finished = r.status == AdaptiveStatus::reached_end;
@@ -134,7 +177,7 @@ RunOutcome run_problem(Problem problem, const AccuracyMethod& method, const RunS
         out.steps = settings.steps;
         break;
       case AccuracyMethod::Kind::odeint_dopri5:
-        finished = run_odeint_dopri5(counted, settings.t_end, settings.tolerance, w, out);
+        finished = run_odeint_dopri5(counted, settings.t_end, settings.tolerance, kept, out);
         break;
     }
   } catch (const std::runtime_error&) {

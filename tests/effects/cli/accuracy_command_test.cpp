@@ -187,6 +187,11 @@ TEST_F(AccuracyCli, FindsTheOrderOfATableauFromAFile) {
       {"classic4", R"({"name": "classic4", "c": [0, 0.5, 0.5, 1],
         "a": [[0, 0, 0, 0], [0.5, 0, 0, 0], [0, 0.5, 0, 0], [0, 0, 1, 0]],
         "b": [0.16666666666666666, 0.3333333333333333, 0.3333333333333333, 0.16666666666666666]})", "4"},
+      // Classic RK4 with the end stages' weights traded for the middle ones': they still sum
+      // to 1 and sum b c = 1/2 still holds, but sum b c^2 = 5/12, not 1/3: second order.
+      {"broken4", R"({"name": "broken4", "c": [0, 0.5, 0.5, 1],
+        "a": [[0, 0, 0, 0], [0.5, 0, 0, 0], [0, 0.5, 0, 0], [0, 0, 1, 0]],
+        "b": [0.3333333333333333, 0.16666666666666666, 0.16666666666666666, 0.3333333333333333]})", "2"},
   };
   for (const auto& c : cases) {
     write(std::string(c.name) + ".json", c.json);
