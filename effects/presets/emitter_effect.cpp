@@ -44,6 +44,8 @@ constexpr std::array kParameters = {
     parameter<&P::max_particles, particle_budget>("max_particles", "pool cap; spawns beyond it are dropped and counted"),
     parameter<&P::blend, blend_mode>("blend", "how the renderer blends: additive or alpha"),
     parameter<&P::stretch, &JsonNode::non_negative_real>("stretch", "sprites drawn as streaks along the velocity over the path of this many s; 0 round"),
+    parameter<&P::sprite, sprite_shape>("sprite", "sprite texture: round, puff (noisy smoke) or flame (a flickering flipbook)"),
+    parameter<&P::lit, &JsonNode::boolean>("lit", "alpha sprites shaded by the scene's light, with self-shadowing (final quality)"),
 };
 
 }  // namespace
@@ -91,6 +93,8 @@ LayerBlueprint emitter_effect_layer(std::string_view preset, const EmitterEffect
   layer.model = std::move(model);
   layer.emitter = std::move(emitter);
   layer.stretch = p.stretch;
+  layer.sprite = p.sprite;
+  layer.lit = p.lit;
   return layer;
 }
 

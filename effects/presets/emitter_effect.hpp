@@ -68,6 +68,8 @@ struct EmitterEffectParameters {
   std::uint64_t max_particles = 10000;
   BlendMode blend = BlendMode::alpha;
   float stretch = 0.0f;
+  SpriteShape sprite = SpriteShape::round;
+  bool lit = false;
 };
 
 // The parameters every one-emitter preset takes, in the order `plume effects` lists them.

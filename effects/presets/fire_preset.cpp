@@ -26,6 +26,7 @@ EmitterEffectParameters fire_defaults() {
   p.turbulence_scale = 0.4f;
   p.max_particles = 5000;
   p.blend = BlendMode::additive;
+  p.sprite = SpriteShape::flame;
   return p;
 }
 

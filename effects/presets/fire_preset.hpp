@@ -11,7 +11,7 @@
 //   flicker 0.4, flicker_rate 10,
 //   gravity [0, 0, 0], drag 2, wind [0, 0, 0], no gusts, lift 6 m/s^2, cooling_time 0.6 s,
 //   turbulence 0.6 m/s, turbulence_scale 0.4 m, ground null, max_particles 5000,
-//   blend additive.
+//   blend additive, sprite flame (a flickering flipbook), lit false.
 #include "effects/presets/emitter_effect.hpp"
 
 namespace plume {

@@ -22,6 +22,8 @@ EmitterEffectParameters smoke_defaults() {
   p.turbulence_scale = 1.5f;
   p.max_particles = 20000;
   p.blend = BlendMode::alpha;
+  p.sprite = SpriteShape::puff;
+  p.lit = true;
   return p;
 }
 

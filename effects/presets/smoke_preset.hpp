@@ -9,7 +9,8 @@
 //   size_over_life [[0, 0.4], [1, 2.5]] (spreads as it rises), flicker 0,
 //   gravity [0, 0, 0] (lift is net of it), drag 0.8, wind [0.3, 0, 0], no gusts,
 //   lift 1.2 m/s^2, cooling_time 2.5 s, turbulence 0.5 m/s, turbulence_scale 1.5 m,
-//   ground null, max_particles 20000, blend alpha.
+//   ground null, max_particles 20000, blend alpha, sprite puff, lit true (shaded by the
+//   scene's light, with self-shadowing).
 #include "effects/presets/emitter_effect.hpp"
 
 namespace plume {

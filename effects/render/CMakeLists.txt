@@ -12,7 +12,10 @@ add_library(plume_render STATIC
   png_file.cpp
   program_on_path.cpp
   renderer.cpp
+  shadow_grid.cpp
+  sprite_textures.cpp
   spring_surface.cpp
+  sprite_looks.cpp
   video_encoder.cpp
   view_transform.cpp)
 add_library(Plume::render ALIAS plume_render)

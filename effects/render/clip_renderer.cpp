@@ -32,7 +32,7 @@ std::span<const std::uint8_t> ClipRenderer::draw(const World& world) { return dr
 
 std::span<const std::uint8_t> ClipRenderer::draw(const World& world, const Camera& camera) {
   // The depth sort runs in parallel: on the World's threads, not on whatever arena is current.
-  const RenderScene scene{camera, world.particles(), world.planes()};
+  const RenderScene scene{camera, world.particles(), world.planes(), world.light()};
   world.arena().execute([&] { impl_->frame = &impl_->renderer.render(scene); });
   return impl_->frame->rgb;
 }

@@ -6,6 +6,7 @@
 #include <span>
 
 #include <plume/camera.hpp>
+#include <plume/light.hpp>
 #include <plume/particle_view.hpp>
 #include <plume/plane_view.hpp>
 #include <plume/world.hpp>
@@ -16,9 +17,10 @@ struct RenderScene {
   Camera camera;
   std::span<const ParticleView> layers;
   std::span<const PlaneView> grounds;
+  Light light{};  // for lit layers
 };
 
 // A World's frame after its last step, seen by the scene's camera.
-inline RenderScene render_scene_of(const World& world) { return {world.camera(), world.particles(), world.planes()}; }
+inline RenderScene render_scene_of(const World& world) { return {world.camera(), world.particles(), world.planes(), world.light()}; }
 
 }  // namespace plume

@@ -168,7 +168,12 @@ const Image& Renderer::render(const RenderScene& scene) {
   find_surfaces(scene);
   const RenderScene sprites{scene.camera, sprite_layers_, scene.grounds};
   sort_alpha(sprites, view);
+  if (style_.quality == RenderQuality::final) {
+    looks_.shade(sprites.layers, scene.light, {keys_.data(), sorted_},
+                 {staging_[3].data(), staging_[4].data(), staging_[5].data()}, style_.default_size);
+  }
   upload(sprites);
+  looks_.upload(sprites.layers, {keys_.data(), sorted_}, additive_);
 
   if (hdr_) hdr_->bind();
   glClearColor(style_.background[0], style_.background[1], style_.background[2], 1.0f);
@@ -430,6 +435,7 @@ void Renderer::draw_sprites(const RenderScene& scene, const ViewTransform& view,
   glUniform1f(sprites_.uniform("max_pixels"), max_point_pixels_);
   glUniform2f(sprites_.uniform("viewport"), static_cast<float>(width()), static_cast<float>(height()));
   glBindVertexArray(particle_vao_);
+  looks_.bind(sprites_);
   glDepthMask(GL_FALSE);
   if (!depth_written) glDisable(GL_DEPTH_TEST);
   // The streak comes from its buffers only where a layer is stretched, else it is zero.

@@ -33,6 +33,7 @@
 #include "effects/render/image.hpp"
 #include "effects/render/render_quality.hpp"
 #include "effects/render/render_scene.hpp"
+#include "effects/render/sprite_looks.hpp"
 #include "effects/render/view_transform.hpp"
 
 namespace plume {
@@ -96,6 +97,7 @@ class Renderer {
   GlProgram lines_;
   GlProgram ground_;
   GlProgram surfaces_;
+  SpriteLooks looks_;  // lit smoke, sprite textures
   float max_point_pixels_ = 1.0f;
   unsigned particle_vao_ = 0;
   std::array<unsigned, kAttributes> columns_{};

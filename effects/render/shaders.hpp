@@ -2,7 +2,8 @@
 // The renderer's GLSL (3.30 core). Particle attributes come straight from a pool's SoA
 // columns, one float each, at locations 0-7: px, py, pz, red, green, blue, alpha, size;
 // sprites take a streak at 8-10, sx, sy, sz: the path, in metres, covered in the layer's
-// stretch time (stretch x velocity), zero where a layer is not stretched.
+// stretch time (stretch x velocity), zero where a layer is not stretched; and at 11 the
+// sprite's texture layer plus one, 0 for the round falloff (sprite_looks.hpp).
 // Every fragment leaves premultiplied colour (rgb * a, a), so one output serves additive
 // blending (ONE, ONE) and back-to-front alpha blending (ONE, ONE_MINUS_SRC_ALPHA).
 #include <string_view>
@@ -21,6 +22,7 @@ layout(location = 7) in float size;
 layout(location = 8) in float sx;
 layout(location = 9) in float sy;
 layout(location = 10) in float sz;
+layout(location = 11) in float sprite;
 uniform mat4 view_projection;
 )";
 
@@ -47,6 +49,7 @@ flat out vec2 half_streak;
 flat out float point_pixels;
 flat out vec3 centre;
 flat out float metres_per_pixel;
+flat out float sprite_layer;
 vec2 window(vec4 clip) { return (0.5 * clip.xy / clip.w + 0.5) * viewport; }
 void main() {
   vec3 p = vec3(px, py, pz);
@@ -76,6 +79,7 @@ void main() {
   gl_PointSize = point_pixels;
   float a = clamp(alpha, 0.0, 1.0) * cover;
   light = vec4(vec3(red, green, blue) * a, a);
+  sprite_layer = sprite;
 }
 )";
 
@@ -90,12 +94,15 @@ void main() {
 // meets the ground fades to nothing along the ground line instead of being cut there.
 // Sprites drawn under soft_radius (snowflakes, sparks) stay whole: a flake resting on the
 // ground is settled snow, not a puff that meets it.
+// A textured round sprite takes its texel (sprite_textures.hpp) for the falloff.
 inline constexpr std::string_view kSpriteFragment = R"(#version 330 core
 in vec4 light;
 flat in vec2 half_streak;
 flat in float point_pixels;
 flat in vec3 centre;
 flat in float metres_per_pixel;
+flat in float sprite_layer;
+uniform sampler2DArray sprite_textures;
 uniform int soft_planes;
 uniform float soft_radius;
 uniform vec4 planes[4];  // normal, and normal . point
@@ -109,6 +116,9 @@ void main() {
   float r2 = dot(off, off);
   if (r2 >= 1.0) discard;
   float falloff = (1.0 - r2) * (1.0 - r2);
+  if (sprite_layer > 0.5 && half_streak == vec2(0.0)) {
+    falloff = texture(sprite_textures, vec3(gl_PointCoord, sprite_layer - 1.0)).r;
+  }
   float radius = 0.5 * (point_pixels - 2.0 * length(half_streak)) * metres_per_pixel;
   if (soft_planes > 0 && radius >= soft_radius) {
     vec3 world = centre + (q.x * right + q.y * up) * metres_per_pixel;

@@ -101,6 +101,11 @@ float JsonNode::unit_interval_real() const {
   return v;
 }
 
+bool JsonNode::boolean() const {
+  if (!value_->is_boolean()) fail("expected true or false, got " + describe());
+  return value_->get<bool>();
+}
+
 std::optional<std::uint64_t> JsonNode::as_unsigned() const {
   if (value_->is_number_unsigned()) return value_->get<std::uint64_t>();
   if (value_->is_number_float()) {

@@ -48,6 +48,7 @@ class JsonNode {
   [[nodiscard]] std::uint64_t unsigned_integer() const;  // >= 0
   [[nodiscard]] std::uint64_t positive_integer() const;  // >= 1
 
+  [[nodiscard]] bool boolean() const;  // true or false
   [[nodiscard]] std::string string() const;
   [[nodiscard]] Vec3f vec3() const;       // [x, y, z]
   [[nodiscard]] Vec3f direction() const;  // a non-zero [x, y, z], normalised

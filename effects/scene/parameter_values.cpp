@@ -185,6 +185,15 @@ BlendMode blend_mode(const JsonNode& node) {
   return choose(node, "blend mode", kBlendModes);
 }
 
+SpriteShape sprite_shape(const JsonNode& node) {
+  static constexpr std::array<NamedChoice<SpriteShape>, 3> kShapes = {{
+      {"round", SpriteShape::round},
+      {"puff", SpriteShape::puff},
+      {"flame", SpriteShape::flame},
+  }};
+  return choose(node, "sprite shape", kShapes);
+}
+
 float spread_degrees(const JsonNode& node) {
   const float a = node.non_negative_real();
   if (!(a <= 180.0f)) node.fail("expected an angle in [0, 180] degrees, got " + node.describe());
@@ -285,6 +294,8 @@ nlohmann::ordered_json to_json_value(const std::vector<Vec3f>& p) {
 }
 
 nlohmann::ordered_json to_json_value(BlendMode m) { return std::string(name(m)); }
+nlohmann::ordered_json to_json_value(SpriteShape s) { return std::string(name(s)); }
+nlohmann::ordered_json to_json_value(bool b) { return b; }
 
 nlohmann::ordered_json to_json_value(const SpringParameters& p) {
   nlohmann::ordered_json o;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <plume/blend_mode.hpp>
+#include <plume/sprite_shape.hpp>
 
 #include "core/vec3.hpp"
 #include "effects/scene/json_reader.hpp"
@@ -45,6 +46,7 @@ SpawnShape spawn_shape(const JsonNode& node);
 std::vector<Burst> bursts(const JsonNode& node);
 std::vector<Vec3f> palette(const JsonNode& node);
 BlendMode blend_mode(const JsonNode& node);
+SpriteShape sprite_shape(const JsonNode& node);
 float spread_degrees(const JsonNode& node);  // in [0, 180]
 float particle_mass(const JsonNode& node);   // in [1e-30, 1e30], so 1/m and m g stay in range
 std::optional<float> optional_height(const JsonNode& node);  // null for none
@@ -66,6 +68,8 @@ nlohmann::ordered_json to_json_value(const SpawnShape& s);
 nlohmann::ordered_json to_json_value(const std::vector<Burst>& b);
 nlohmann::ordered_json to_json_value(const std::vector<Vec3f>& p);
 nlohmann::ordered_json to_json_value(BlendMode m);
+nlohmann::ordered_json to_json_value(SpriteShape s);
+nlohmann::ordered_json to_json_value(bool b);
 nlohmann::ordered_json to_json_value(const std::optional<float>& v);
 nlohmann::ordered_json to_json_value(const SpringParameters& p);
 nlohmann::ordered_json to_json_value(const std::vector<std::uint32_t>& indices);

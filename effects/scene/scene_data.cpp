@@ -59,6 +59,16 @@ Camera parse_camera(const JsonNode& node) {
   return c;
 }
 
+Light parse_light(const JsonNode& node) {
+  const JsonObject o = node.object({"direction", "intensity", "ambient", "shadow_opacity"});
+  Light light;
+  light.direction = to_float3(o.get("direction", to_vec3f(light.direction), &JsonNode::direction));
+  light.intensity = o.get("intensity", light.intensity, &JsonNode::non_negative_real);
+  light.ambient = o.get("ambient", light.ambient, &JsonNode::non_negative_real);
+  light.shadow_opacity = o.get("shadow_opacity", light.shadow_opacity, &JsonNode::non_negative_real);
+  return light;
+}
+
 constexpr std::array<NamedChoice<FaultAction>, 2> kFaultActions = {{{"stop", FaultAction::stop},
                                                                      {"remove", FaultAction::remove}}};
 
@@ -91,7 +101,7 @@ SceneData parse_scene_data(std::string_view text, std::string_view source_name) 
   const std::string source(source_name);
   const nlohmann::json document = parse_json_document(text, source);
   const JsonObject o = JsonNode(document, "", source).object({"dt", "substeps", "fps", "steps", "duration",
-                                                              "integrator", "seed", "threads", "camera", "forces",
+                                                              "integrator", "seed", "threads", "camera", "light", "forces",
                                                               "planes", "colliders", "guard", "effects"});
   SceneData scene;
   scene.fps = o.get("fps", scene.fps, &JsonNode::positive_number);
@@ -113,6 +123,7 @@ SceneData parse_scene_data(std::string_view text, std::string_view source_name) 
   scene.seed = o.get("seed", scene.seed, &JsonNode::unsigned_integer);
   scene.threads = o.get("threads", scene.threads, parse_threads);
   if (const auto camera = o.find("camera")) scene.camera = parse_camera(*camera);
+  if (const auto light = o.find("light")) scene.light = parse_light(*light);
   if (const auto forces = o.find("forces")) scene.forces = parse_forces(*forces);
   if (const auto planes = o.find("planes")) scene.planes = parse_planes(*planes);
   if (const auto colliders = o.find("colliders")) scene.colliders = parse_colliders(*colliders);

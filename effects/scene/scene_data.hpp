@@ -1,7 +1,7 @@
 #pragma once
 // A scene: the effects to build and the settings to step them with, read from JSON.
 //   {"fps": 60, "substeps": 4, "duration": 10, "integrator": "symplectic_euler", "seed": 1,
-//    "threads": 0, "camera": {...}, "forces": [...], "planes": [...],
+//    "threads": 0, "camera": {...}, "light": {...}, "forces": [...], "planes": [...],
 //    "colliders": [...],
 //    "guard": {"on_fault": "stop", "max_position": 1e6, "max_speed": 1e5}, "effects": [...]}
 // Every key is optional (the defaults are the member initialisers below); unknown keys
@@ -16,6 +16,7 @@
 #include <vector>
 
 #include <plume/camera.hpp>
+#include <plume/light.hpp>
 
 #include "core/colliders/collider.hpp"
 #include "core/forces/force_field.hpp"
@@ -36,6 +37,7 @@ struct SceneData {
   int threads = 0;
   std::uint64_t steps = 240;  // what `plume simulate` runs unless told otherwise
   Camera camera;              // kept for the renderer
+  Light light;                // the renderer's, for lit smoke
   std::vector<ForceField> forces;
   std::vector<Plane> planes;
   std::vector<Collider> colliders;  // after the planes (collider_parsers.hpp)

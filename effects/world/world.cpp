@@ -57,6 +57,7 @@ double World::dt() const noexcept { return impl_->dt(); }
 double World::fps() const noexcept { return impl_->fps(); }
 std::string_view World::integrator() const noexcept { return name(impl_->integrator()); }
 const Camera& World::camera() const noexcept { return impl_->camera(); }
+const Light& World::light() const noexcept { return impl_->light(); }
 tbb::task_arena& World::arena() const noexcept { return impl_->arena(); }
 int World::threads() const noexcept { return impl_->arena().max_concurrency(); }
 double World::pending_time() const noexcept { return impl_->pending_time(); }

@@ -90,7 +90,7 @@ constexpr double kStepTolerance = 1e-9;
 }  // namespace
 
 WorldImpl::WorldImpl(SceneData scene, WorldOptions options)
-    : dt_(checked_dt(scene.dt)), fps_(scene.fps), integrator_(scene.integrator), camera_(scene.camera),
+    : dt_(checked_dt(scene.dt)), fps_(scene.fps), integrator_(scene.integrator), camera_(scene.camera), light_(scene.light),
       seed_(scene.seed), forces_(std::move(scene.forces)), planes_(std::move(scene.planes)), colliders_(std::move(scene.colliders)),
       scene_effects_(std::move(scene.effects)), options_(checked(std::move(options))), guard_(scene.guard) {
   if (options_.arena != nullptr) {
@@ -470,6 +470,8 @@ void WorldImpl::update_views() {
       view.effect_name = effect.name();
       view.layer_name = layer.blueprint.name;
       view.stretch = layer.blueprint.stretch;
+      view.sprite = layer.blueprint.sprite;
+      view.lit = layer.blueprint.lit;
       if (l < slots_[s].spring_ends.size()) view.springs = slots_[s].spring_ends[l];
       views_.push_back(view);
     }

@@ -113,6 +113,7 @@ class WorldImpl {
   [[nodiscard]] double fps() const noexcept { return fps_; }
   [[nodiscard]] Integrator integrator() const noexcept { return integrator_; }
   [[nodiscard]] const Camera& camera() const noexcept { return camera_; }
+  [[nodiscard]] const Light& light() const noexcept { return light_; }
   // Every slot's effect, in slot order; idle instance slots hold no particles.
   [[nodiscard]] std::span<const Effect> effects() const noexcept { return effects_; }
   [[nodiscard]] tbb::task_arena& arena() const noexcept { return *arena_; }
@@ -168,6 +169,7 @@ class WorldImpl {
   double fps_;
   Integrator integrator_;
   Camera camera_;
+  Light light_;
   std::uint64_t seed_;
   std::vector<ForceField> forces_;
   std::vector<Plane> planes_;

@@ -9,6 +9,7 @@
 
 #include <plume/blend_mode.hpp>
 #include <plume/effect_handle.hpp>
+#include <plume/sprite_shape.hpp>
 
 namespace plume {
 
@@ -32,6 +33,10 @@ struct ParticleView {
   // How the renderer stretches the layer's sprites along their velocity: each is drawn as
   // a streak over the path it covers in this many seconds (0: round sprites).
   float stretch = 0.0f;
+  // The sprites' texture (sprite_shape.hpp), and whether the scene's light shades them,
+  // with shadows they cast on one another (alpha layers; plume/light.hpp).
+  SpriteShape sprite = SpriteShape::round;
+  bool lit = false;
 };
 
 }  // namespace plume

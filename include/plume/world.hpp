@@ -40,6 +40,7 @@
 #include <string_view>
 
 #include <plume/camera.hpp>
+#include <plume/light.hpp>
 #include <plume/collider_handle.hpp>
 #include <plume/effect_handle.hpp>
 #include <plume/effect_rules.hpp>
@@ -155,6 +156,7 @@ class World {
   [[nodiscard]] double fps() const noexcept;
   [[nodiscard]] std::string_view integrator() const noexcept;  // "symplectic_euler", ...
   [[nodiscard]] const Camera& camera() const noexcept;         // the scene's
+  [[nodiscard]] const Light& light() const noexcept;           // the scene's
   [[nodiscard]] tbb::task_arena& arena() const noexcept;
   [[nodiscard]] int threads() const noexcept;  // the arena's concurrency
   // Time owed by advance() that is not yet stepped (less than dt), and time dropped.

@@ -66,6 +66,9 @@ plume_test_binary(plume_effects_tests
   render/hdr_frame_test.cpp
   render/png_file_test.cpp
   render/renderer_test.cpp
+  render/shadow_grid_test.cpp
+  render/sprite_looks_test.cpp
+  render/sprite_textures_test.cpp
   render/soft_particle_test.cpp
   render/spring_surface_test.cpp
   render/stretched_sprite_test.cpp

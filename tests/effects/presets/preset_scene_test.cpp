@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 #include <plume/scene_error.hpp>
 #include <plume/world.hpp>
@@ -180,6 +181,25 @@ TEST(PresetScenes, RainSceneMatchesAParticleSystemBuiltByHand) {
   StateHash expected;
   hash_pool(by_hand.pool(), expected);
   EXPECT_EQ(world.state_hash(), expected.hex());
+}
+
+// The renderer reads a layer's sprite texture and lighting from its view: smoke is lit
+// puffs, fire flames, snow plain; an entry overrides either, and a wrong value is refused.
+TEST(PresetScenes, SmokeDrawsAsLitPuffsFireAsFlamesAndAnEntryOverridesEither) {
+  const Scene scene = parse_scene(R"({"effects": [{"type": "smoke", "rate": 100}, {"type": "fire", "rate": 100},
+      {"type": "snow", "rate": 100}, {"type": "smoke", "name": "steam", "rate": 100, "sprite": "round", "lit": false}]})",
+                                  "look.json");
+  World world(scene, {.threads = 1});
+  world.advance(0.1);
+  ASSERT_EQ(world.particles().size(), 4u);
+  const auto look = [&](std::size_t i) { return std::pair{world.particles()[i].sprite, world.particles()[i].lit}; };
+  EXPECT_EQ(look(0), std::pair(SpriteShape::puff, true));
+  EXPECT_EQ(look(1), std::pair(SpriteShape::flame, false));
+  EXPECT_EQ(look(2), std::pair(SpriteShape::round, false));
+  EXPECT_EQ(look(3), std::pair(SpriteShape::round, false));
+  EXPECT_EQ(effect_error(R"({"type": "smoke", "sprite": "square"})"),
+            "show.json: /effects/0/sprite: unknown sprite shape \"square\" (valid: round, puff, flame)");
+  EXPECT_EQ(effect_error(R"({"type": "smoke", "lit": 1})"), "show.json: /effects/0/lit: expected true or false, got 1");
 }
 
 }  // namespace

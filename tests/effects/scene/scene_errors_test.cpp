@@ -37,9 +37,9 @@ TEST(EffectsSceneErrors, UnknownKeySuggestsTheNearestValidKey) {
 }
 
 TEST(EffectsSceneErrors, UnknownKeyFarFromAnyListsTheValidKeys) {
-  EXPECT_EQ(error_of(R"({"lights": {}})"),
-            "rain.json: /lights: unknown key (valid keys: dt, substeps, fps, steps, duration, integrator, seed, threads, "
-            "camera, forces, planes, colliders, guard, effects)");
+  EXPECT_EQ(error_of(R"({"scenery": {}})"),
+            "rain.json: /scenery: unknown key (valid keys: dt, substeps, fps, steps, duration, integrator, seed, threads, "
+            "camera, light, forces, planes, colliders, guard, effects)");
   EXPECT_EQ(effect_error(R"("particles": [{"colour": 1}])"),
             "rain.json: /effects/1/particles/0/colour: unknown key (valid keys: x, v, mass)");
 }

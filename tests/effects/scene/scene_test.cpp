@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <variant>
+
+#include <plume/scene_error.hpp>
 
 #include "effects/scene/scene_data.hpp"
 
@@ -139,6 +142,29 @@ TEST(EffectsScene, LoadsTheExampleScenes) {
   const ParticlesEffect& chain = std::get<ParticlesEffect>(pendulum.effects[0].kind);
   EXPECT_FALSE(chain.springs.empty());
   EXPECT_EQ(std::get<std::vector<InitialParticle>>(chain.particles)[0].inverse_mass, 0.0f);
+}
+
+TEST(EffectsScene, ReadsTheLightWithItsDefaults) {
+  const SceneData plain = parse_scene_data("{}", "plain.json");
+  EXPECT_EQ(plain.light.direction, (Float3{-0.35f, 0.8f, 0.5f}));
+  EXPECT_EQ(plain.light.intensity, 1.0f);
+  EXPECT_EQ(plain.light.ambient, 0.35f);
+  EXPECT_EQ(plain.light.shadow_opacity, 1.0f);
+  const SceneData lit = parse_scene_data(R"({"light": {"direction": [0, 2, 0], "ambient": 0.2, "shadow_opacity": 3}})", "lit.json");
+  EXPECT_EQ(lit.light.direction, (Float3{0.0f, 1.0f, 0.0f}));  // normalised
+  EXPECT_EQ(lit.light.intensity, 1.0f);
+  EXPECT_EQ(lit.light.ambient, 0.2f);
+  EXPECT_EQ(lit.light.shadow_opacity, 3.0f);
+  const auto error = [](std::string_view text) {
+    try {
+      parse_scene_data(text, "lit.json");
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error(R"({"light": {"intensity": -1}})"), "lit.json: /light/intensity: expected a non-negative number, got -1");
+  EXPECT_EQ(error(R"({"light": {"direction": [0, 0, 0]}})").rfind("lit.json: /light/direction: ", 0), 0u);
 }
 
 }  // namespace
