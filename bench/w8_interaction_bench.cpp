@@ -11,7 +11,8 @@
 //                                  grid replaces, at sizes it can still afford.
 //   W8/fluid/N                     one SPH substep (grid, density, acceleration, advance) of N
 //                                  particles of water in a tank.
-// pairs_per_second counts the pairs within r visited. Run with W1/euler/1000000 in one filter
+// pairs_per_second counts the pairs within r visited; candidates_per_pair the slots the grid's
+// scan tested for each of them. Run with W1/euler/1000000 in one filter
 // for the ratio to a plain particle step.
 #include <benchmark/benchmark.h>
 #include <tbb/info.h>
@@ -110,6 +111,10 @@ void w8_neighbour_grid(benchmark::State& state, bool reorder) {
   for (auto _ : state) arena.execute(pass);
   benchmark::DoNotOptimize(sum.data());
   set_pair_counters(state, count, n);
+  double candidates = 0.0, pairs = 0.0;
+  for (std::size_t s = 0; s < n; ++s) candidates += static_cast<double>(grid.candidates(s));
+  for (float c : count) pairs += c;
+  state.counters["candidates_per_pair"] = candidates / pairs;
 }
 
 void w8_brute_force(benchmark::State& state) {

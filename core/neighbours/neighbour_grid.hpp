@@ -105,6 +105,16 @@ class NeighbourGrid {
     visit_runs(sx_[slot], sy_[slot], sz_[slot], {c % nx, (c / nx) % ny, c / (nx * ny)}, slot, visit);
   }
 
+  // How many slots for_each_neighbour(slot, ...) tests against r: its candidates, the 9 runs'
+  // lengths (what the benchmarks report beside the pairs within r).
+  [[nodiscard]] std::size_t candidates(std::size_t slot) const {
+    const std::uint32_t c = slot_cell_[slot];
+    const std::size_t nx = dims_[0], ny = dims_[1];
+    std::size_t count = 0;
+    for_each_run({c % nx, (c / nx) % ny, c / (nx * ny)}, [&](std::uint32_t begin, std::uint32_t end) { count += end - begin; });
+    return count;
+  }
+
   // The same for any point p, particles at p included: visit(j, dx, dy, dz, r2) with
   // (dx, dy, dz) = x_j - p. A point outside the particles' box is clamped to its border
   // cells, which still hold every particle within r of it (clamping never moves two cells
@@ -123,20 +133,27 @@ class NeighbourGrid {
     return c >= 0.0f ? static_cast<std::size_t>(c < top ? c : top) : 0;
   }
 
-  // The 9 runs of cells around `cell` (3 x 3 rows of 3), in z, y, x order, skipping `skip`.
-  template <class Visit>
-  void visit_runs(float xi, float yi, float zi, std::array<std::size_t, 3> cell, std::size_t skip,
-                  Visit& visit) const {
-    const float r2_max = radius_ * radius_;
+  // Calls run(begin, end) for the slots of the 9 runs of cells around `cell` (3 x 3 rows of
+  // 3), in z, y, x order.
+  template <class Run>
+  void for_each_run(std::array<std::size_t, 3> cell, Run&& run) const {
     const std::size_t nx = dims_[0], ny = dims_[1], nz = dims_[2];
     const auto [ix, iy, iz] = cell;
     const std::size_t x0 = ix > 0 ? ix - 1 : 0, x1 = ix + 1 < nx ? ix + 1 : ix;
     for (std::size_t z = iz > 0 ? iz - 1 : 0; z <= iz + 1 && z < nz; ++z) {
       for (std::size_t y = iy > 0 ? iy - 1 : 0; y <= iy + 1 && y < ny; ++y) {
         const std::size_t row = nx * (y + ny * z);
-        scan_run(cell_start_[row + x0], cell_start_[row + x1 + 1], xi, yi, zi, r2_max, skip, visit);
+        run(cell_start_[row + x0], cell_start_[row + x1 + 1]);
       }
     }
+  }
+
+  // Visits the particles within r of (xi, yi, zi) in the 9 runs around `cell`, skipping `skip`.
+  template <class Visit>
+  void visit_runs(float xi, float yi, float zi, std::array<std::size_t, 3> cell, std::size_t skip,
+                  Visit& visit) const {
+    const float r2_max = radius_ * radius_;
+    for_each_run(cell, [&](std::uint32_t begin, std::uint32_t end) { scan_run(begin, end, xi, yi, zi, r2_max, skip, visit); });
   }
 
   // For each 4-bit mask: the lanes set, in order (the rest 0), and how many.
