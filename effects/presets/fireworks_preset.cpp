@@ -17,6 +17,25 @@ std::uint32_t sparks_per_rocket(const JsonNode& node) {
   return static_cast<std::uint32_t>(n);
 }
 
+// {"radius": r, "stiffness": k}, as a separation force takes them; null (or absent) for none.
+std::optional<Separation> spark_separation(const JsonNode& node) {
+  if (node.value().is_null()) return std::nullopt;
+  const JsonObject o = node.object({"radius", "stiffness"});
+  Separation f;
+  f.radius = o.get("radius", f.radius, &JsonNode::positive_real);
+  f.stiffness = o.get("stiffness", f.stiffness, &JsonNode::non_negative_real);
+  return f;
+}
+
+}  // namespace
+
+nlohmann::ordered_json to_json_value(const std::optional<Separation>& f) {
+  if (!f) return nullptr;
+  return {{"radius", to_json_value(f->radius)}, {"stiffness", to_json_value(f->stiffness)}};
+}
+
+namespace {
+
 constexpr std::array kParameters = {
     parameter<&P::rate, &JsonNode::non_negative_number>("rate", "rockets per second"),
     parameter<&P::bursts, bursts>("bursts", "extra rockets at once: [{\"time\": s after start, \"count\": n}]"),
@@ -38,6 +57,8 @@ constexpr std::array kParameters = {
     parameter<&P::spark_drag, &JsonNode::non_negative_real>("spark_drag", "k of a spark's drag f = -k v"),
     parameter<&P::spark_colours, palette>("spark_colours", "palette a shell's colour is picked from, [[r, g, b], ...]"),
     parameter<&P::spark_alpha_over_life, unit_life_curve>("spark_alpha_over_life", "a spark's opacity curve [[age, a], ...]"),
+    parameter<&P::spark_separation, spark_separation>(
+        "spark_separation", "{\"radius\": m, \"stiffness\": N}: sparks push apart closer than the radius; null for none"),
     parameter<&P::gravity, &JsonNode::vec3>(
         "gravity", "acceleration g, m/s^2, on rockets and sparks; a gravity in the scene's forces replaces it"),
     parameter<&P::max_particles, particle_budget>("max_particles", "cap of each pool; spawns beyond it are dropped and counted"),
@@ -88,6 +109,7 @@ std::vector<LayerBlueprint> fireworks_layers(const FireworksParameters& p, const
                       kColumns};
   spark_layer.model = falling(p, p.spark_drag, context);
   spark_layer.model.look.alpha = p.spark_alpha_over_life;
+  if (p.spark_separation) spark_layer.model.interactions.push_back(*p.spark_separation);
   spark_layer.stretch = p.spark_stretch;
 
   rocket_layer.emitter = std::move(rockets);

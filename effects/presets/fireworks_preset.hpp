@@ -13,14 +13,18 @@
 //   spark_colours [[1, 0.25, 0.2], [0.3, 1, 0.35], [0.35, 0.5, 1], [1, 0.85, 0.3],
 //                  [0.9, 0.4, 1], [1, 1, 1]] (one per shell),
 //   spark_alpha_over_life [[0, 1], [0.6, 0.8], [1, 0]], spark_stretch 0 s (round sparks),
-//   gravity [0, -9.81, 0], max_particles 50000 (per layer), blend additive.
+//   spark_separation none ({"radius": r, "stiffness": k}: separation between sparks,
+//   core/forces/separation.hpp), gravity [0, -9.81, 0], max_particles 50000 (per layer),
+//   blend additive.
 // Rockets and sparks have unit mass; drag is f = -k v.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include <plume/blend_mode.hpp>
 
+#include "core/forces/separation.hpp"
 #include "core/vec3.hpp"
 #include "effects/presets/layer_blueprint.hpp"
 #include "effects/presets/preset_parameter.hpp"
@@ -50,6 +54,7 @@ struct FireworksParameters {
   std::vector<Vec3f> spark_colours = {{1.0f, 0.25f, 0.2f}, {0.3f, 1.0f, 0.35f}, {0.35f, 0.5f, 1.0f},
                                       {1.0f, 0.85f, 0.3f}, {0.9f, 0.4f, 1.0f},  {1.0f, 1.0f, 1.0f}};
   LifeCurve spark_alpha_over_life = LifeCurve().add_key(0.0f, {1.0f}).add_key(0.6f, {0.8f}).add_key(1.0f, {0.0f});
+  std::optional<Separation> spark_separation;
   Vec3f gravity{0.0f, -9.81f, 0.0f};
   std::uint64_t max_particles = 50000;
   BlendMode blend = BlendMode::additive;

@@ -1,9 +1,10 @@
 // Each preset does what it is for, checked on its physics, not on snapshots: snow settles
 // and stays, smoke rises, fire burns out within its lifetime, a rocket bursts into exactly
-// its sparks, pools never exceed their capacity, and every preset is thread-count invariant.
+// its sparks, separated sparks settle apart, pools never exceed their capacity, and every preset is thread-count invariant.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -139,6 +140,37 @@ TEST(EffectPresets, AGravityInTheSceneReplacesThePresetsOwnSoFlakesAndRocketsFal
       EXPECT_NEAR(a, -9.81, 1e-3) << world.slot_stats(k).name << " with \"" << forces << "\"";
     }
   }
+}
+
+// One shell bursts 0.5 m over a frictionless floor at under 0.5 m/s, so its 80 sparks land
+// within ~0.3 m of one point. With spark_separation (r = 0.15 m, 100 N: a spark stacked on
+// another would sink 9.81 / 100 of r, and a frictionless floor lets it slide off) they spread
+// until every two are at least 0.8 r apart; without it they stay heaped, closer than that.
+float settled_sparks_closest_pair(const std::string& separation) {
+  World world = world_of(R"({"type": "fireworks", "position": [0, 0.5, 0], "shape": {"type": "point"},
+                             "rate": 0, "bursts": [{"time": 0, "count": 1}], "lifetime": 0.05, "speed": [0, 0],
+                             "sparks": 80, "spark_speed": [0.2, 0.5], "spark_inherit": 0,
+                             "spark_lifetime": [30, 30], "spark_drag": 2)" +
+                             separation + "}",
+                         2, R"("planes": [{"point": [0, 0, 0], "normal": [0, 1, 0], "restitution": 0}],)");
+  run(world, 6.0);
+  const ParticlePool& sparks = pool_of(world, 0, 1);
+  EXPECT_EQ(sparks.alive(), 80u);
+  const auto x = sparks.live(Attribute::px), y = sparks.live(Attribute::py), z = sparks.live(Attribute::pz);
+  const auto vx = sparks.live(Attribute::vx), vy = sparks.live(Attribute::vy), vz = sparks.live(Attribute::vz);
+  float closest = INFINITY, fastest = 0.0f;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    EXPECT_LT(y[i], 0.05f);  // on the floor
+    fastest = std::max(fastest, std::hypot(vx[i], vy[i], vz[i]));
+    for (std::size_t j = i + 1; j < x.size(); ++j) closest = std::min(closest, std::hypot(x[i] - x[j], y[i] - y[j], z[i] - z[j]));
+  }
+  EXPECT_LT(fastest, 0.05f);  // settled
+  return closest;
+}
+
+TEST(EffectPresets, SparksWithSeparationSettleOnTheGroundAtLeastFourFifthsOfTheRadiusApart) {
+  EXPECT_GE(settled_sparks_closest_pair(R"(, "spark_separation": {"radius": 0.15, "stiffness": 100})"), 0.8f * 0.15f);
+  EXPECT_LT(settled_sparks_closest_pair(""), 0.8f * 0.15f);
 }
 
 TEST(EffectPresets, APoolNeverExceedsItsCapacityAndCountsWhatItDropped) {
