@@ -142,6 +142,10 @@ TEST(PresetScenes, ParameterValuesAreChecked) {
             "show.json: /effects/0/sparks: expected a positive integer, got 0");
   EXPECT_EQ(effect_error(R"({"type": "fireworks", "spark_colours": []})"),
             "show.json: /effects/0/spark_colours: expected at least one colour");
+  EXPECT_EQ(effect_error(R"({"type": "fireworks", "spark_separation": {"radius": 0}})"),
+            "show.json: /effects/0/spark_separation/radius: expected a positive number, got 0");
+  EXPECT_EQ(effect_error(R"({"type": "fireworks", "spark_separation": {"radius": 0.1, "stifness": 2}})"),
+            "show.json: /effects/0/spark_separation/stifness: unknown key (did you mean \"stiffness\"?)");
   EXPECT_EQ(effect_error(R"({"type": "smoke", "bursts": [{"time": 1}]})"),
             "show.json: /effects/0/bursts/0: missing key \"count\"");
   EXPECT_EQ(effect_error(R"({"type": "smoke", "colour": [1, -1, 0]})"),
