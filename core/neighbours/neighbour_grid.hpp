@@ -28,6 +28,7 @@
 // width r (a stray particle far away), the cells are made wider: still correct, since a pair
 // within r is still in adjacent cells, only with more candidates to test. reserve() sizes
 // every buffer once; build() and the visits never allocate.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -148,12 +149,34 @@ class NeighbourGrid {
     }
   }
 
-  // Visits the particles within r of (xi, yi, zi) in the 9 runs around `cell`, skipping `skip`.
+  // Candidates within r wait in a buffer of kKept slots, filled across rows and visited when
+  // full and at the end: one loop of visits a particle, not one a row.
+  static constexpr std::uint32_t kKept = 128;
+  struct Kept {
+    std::uint32_t slot[kKept + 4];
+    std::uint32_t count = 0;
+  };
+
+  // Visits the particles within r of (xi, yi, zi) in the 9 runs around `cell`, in slot
+  // order, skipping `skip`.
   template <class Visit>
   void visit_runs(float xi, float yi, float zi, std::array<std::size_t, 3> cell, std::size_t skip,
                   Visit& visit) const {
     const float r2_max = radius_ * radius_;
-    for_each_run(cell, [&](std::uint32_t begin, std::uint32_t end) { scan_run(begin, end, xi, yi, zi, r2_max, skip, visit); });
+    Kept kept;
+    const auto flush = [&] {
+      for (std::uint32_t k = 0; k < kept.count; ++k) {
+        const std::uint32_t s = kept.slot[k];
+        if (s != skip) {
+          const float dx = sx_[s] - xi, dy = sy_[s] - yi, dz = sz_[s] - zi;
+          visit(static_cast<std::size_t>(order_[s]), dx, dy, dz, dx * dx + dy * dy + dz * dz);
+        }
+      }
+      kept.count = 0;
+    };
+    for_each_run(cell,
+                 [&](std::uint32_t begin, std::uint32_t end) { scan_run(begin, end, xi, yi, zi, r2_max, kept, flush); });
+    flush();
   }
 
   // For each 4-bit mask: the lanes set, in order (the rest 0), and how many.
@@ -169,47 +192,38 @@ class NeighbourGrid {
   }();
   static constexpr std::array<std::uint8_t, 16> kLaneCount{0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
 
-  // Visits the slots [t, end) within r of (xi, yi, zi), in slot order. Four candidates are
-  // tested at once, branch-free: their |x_j - x_i|^2 (the same IEEE operations, in the same
-  // order, as the scalar visit gets) compared with r^2 gives a 4-bit mask, and only its set
-  // bits are visited. Most candidates (~5 in 6) fail, so one branch each would mispredict as
-  // often as it is taken. The last group reads up to 3 slots past the run (the columns are
-  // padded) and masks them off.
-  template <class Visit>
-  void scan_run(std::uint32_t t, std::uint32_t end, float xi, float yi, float zi, float r2_max, std::size_t skip,
-                Visit& visit) const {
-    const auto visit_slot = [&](std::uint32_t s) {
-      const float dx = sx_[s] - xi, dy = sy_[s] - yi, dz = sz_[s] - zi;
-      visit(static_cast<std::size_t>(order_[s]), dx, dy, dz, dx * dx + dy * dy + dz * dz);
-    };
+  // The lanes of a group of four that lie inside a run with 0, 1, 2, 3 or 4+ slots left.
+  static constexpr std::array<std::uint32_t, 5> kInside{0x0, 0x1, 0x3, 0x7, 0xf};
+
+  // Adds the slots [t, end) within r of (xi, yi, zi) to `kept`, in slot order. Four
+  // candidates are tested at once, branch-free: their |x_j - x_i|^2 (the same IEEE
+  // operations, in the same order, as the scalar visit gets) compared with r^2 gives a 4-bit
+  // mask, and only its set lanes are kept. Most candidates fail, so one branch each would
+  // mispredict as often as it is taken. The last group reads up to 3 slots past the run (the
+  // columns are padded) and masks them off.
+  template <class Flush>
+  void scan_run(std::uint32_t t, std::uint32_t end, float xi, float yi, float zi, float r2_max, Kept& kept,
+                Flush& flush) const {
 #if defined(__SSE2__)
     const __m128 px = _mm_set1_ps(xi), py = _mm_set1_ps(yi), pz = _mm_set1_ps(zi), limit = _mm_set1_ps(r2_max);
-    constexpr std::uint32_t kBatch = 64;
-    std::uint32_t kept[kBatch + 3];
-    while (t < end) {
-      const std::uint32_t stop = end - t < kBatch ? end : t + kBatch;
-      std::uint32_t count = 0;
-      for (; t < stop; t += 4) {
-        const __m128 dx = _mm_sub_ps(_mm_loadu_ps(sx_.data() + t), px);
-        const __m128 dy = _mm_sub_ps(_mm_loadu_ps(sy_.data() + t), py);
-        const __m128 dz = _mm_sub_ps(_mm_loadu_ps(sz_.data() + t), pz);
-        const __m128 r2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
-        const auto mask = static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmplt_ps(r2, limit)));
-        // Left-pack the group's kept slots: four stores that do not depend on one another,
-        // and one add carried to the next group.
-        for (std::uint32_t k = 0; k < 4; ++k) kept[count + k] = t + kPackedLanes[mask][k];
-        count += kLaneCount[mask];
-      }
-      for (std::uint32_t k = 0; k < count; ++k) {
-        const std::uint32_t s = kept[k];
-        if (s < stop && s != skip) visit_slot(s);
-      }
-      t = stop;
+    for (; t < end; t += 4) {
+      if (kept.count > kKept - 4) flush();
+      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(sx_.data() + t), px);
+      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(sy_.data() + t), py);
+      const __m128 dz = _mm_sub_ps(_mm_loadu_ps(sz_.data() + t), pz);
+      const __m128 r2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+      const auto mask = static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmplt_ps(r2, limit))) &
+                        kInside[std::min<std::uint32_t>(end - t, 4)];
+      // Left-pack the group's kept slots: four stores that do not depend on one another, and
+      // one add carried to the next group.
+      for (std::uint32_t k = 0; k < 4; ++k) kept.slot[kept.count + k] = t + kPackedLanes[mask][k];
+      kept.count += kLaneCount[mask];
     }
 #else
     for (; t < end; ++t) {
+      if (kept.count == kKept) flush();
       const float dx = sx_[t] - xi, dy = sy_[t] - yi, dz = sz_[t] - zi;
-      if (dx * dx + dy * dy + dz * dz < r2_max && t != skip) visit_slot(t);
+      if (dx * dx + dy * dy + dz * dz < r2_max) kept.slot[kept.count++] = t;
     }
 #endif
   }
