@@ -149,8 +149,8 @@ class NeighbourGrid {
     }
   }
 
-  // Candidates within r wait in a buffer of kKept slots, filled across rows and visited when
-  // full and at the end: one loop of visits a particle, not one a row.
+  // Candidates within r wait in a buffer of kKept slots, filled across runs and visited when
+  // full and at the end: one loop of visits a particle, not one a run.
   static constexpr std::uint32_t kKept = 128;
   struct Kept {
     std::uint32_t slot[kKept + 4];
