@@ -5,6 +5,8 @@
 // W7/broad_phase/<colliders>: the same block against that many spheres over the same area
 // (each a metre across), for what the broad phase costs as colliders grow;
 // W7/grid_build/<colliders>: one rebuild of the grid over them, what a moving collider costs.
+// W7/colliders_events: W7/colliders with every impact recorded, 1024 kept a step (what
+// collision events and on_collision cost); the counter says how many impacts a step had.
 //
 // W7/sdf: the same block against 16 rocks, each a level set of a 4 m sphere at 10 cm voxels
 // written by OpenVDB at the benchmark's start and read back as Plume's lattice (one lattice,
@@ -91,20 +93,33 @@ ColliderSet w7_colliders() {
   return set;
 }
 
-void run(benchmark::State& state, ParticleModel model, std::size_t n) {
+// With contact_budget > 0 the system keeps its impacts, that many a step.
+void run(benchmark::State& state, ParticleModel model, std::size_t n, std::size_t contact_budget = 0) {
   ParticleSystem system({n, {}}, std::move(model));
   spawn_rain_block(system.pool(), n);
+  if (contact_budget > 0) system.keep_contacts(contact_budget);
   arena().execute([&] { system.step(Integrator::euler, kStep); });  // warm-up sizes the scratch
-  for (auto _ : state) arena().execute([&] { system.step(Integrator::euler, kStep); });
+  double impacts = 0.0;
+  for (auto _ : state) {
+    arena().execute([&] { system.step(Integrator::euler, kStep); });
+    impacts += static_cast<double>(system.contacts().size() + system.contacts_dropped());
+  }
   benchmark::DoNotOptimize(system.pool().column(Attribute::py));
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
   state.counters["grid_cells"] = static_cast<double>(system.model().colliders.grid_cells());
+  if (contact_budget > 0) state.counters["impacts_per_step"] = impacts / static_cast<double>(state.iterations());
 }
 
 void w7_colliders(benchmark::State& state) {
   ParticleModel model = w1_model();
   model.colliders = w7_colliders();
   run(state, std::move(model), static_cast<std::size_t>(state.range(0)));
+}
+
+void w7_colliders_events(benchmark::State& state) {
+  ParticleModel model = w1_model();
+  model.colliders = w7_colliders();
+  run(state, std::move(model), static_cast<std::size_t>(state.range(0)), 1024);
 }
 
 ColliderSet spheres(int count) {
@@ -154,6 +169,8 @@ void w7_sdf(benchmark::State& state) {
 
 void register_w7() {
   benchmark::RegisterBenchmark("W7/colliders", w7_colliders)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("W7/colliders_events", w7_colliders_events)
+      ->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("W7/sdf", w7_sdf)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("W7/broad_phase", w7_broad_phase)
       ->Arg(1)->Arg(64)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -4,6 +4,7 @@ target_sources(plume_engine PRIVATE
   colliders/collider_contact.cpp
   colliders/collider_grid.cpp
   colliders/collider_set.cpp
+  colliders/contact_buffer.cpp
   colliders/height_field.cpp
   colliders/level_set.cpp
   colliders/solid_box.cpp

@@ -9,6 +9,7 @@ target_sources(plume_engine PRIVATE
   presets/fireworks_preset.cpp
   presets/fluid_effect.cpp
   presets/jello_effect.cpp
+  presets/on_collision.cpp
   presets/particles_effect.cpp
   presets/preset_catalogue.cpp
   presets/shared_forces.cpp

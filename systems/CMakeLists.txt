@@ -10,6 +10,7 @@ target_sources(plume_engine PRIVATE
   interaction_step.cpp
   numerical_guard.cpp
   particle_system.cpp
+  contact_log.cpp
   spring_implicit_euler.cpp
   spring_mesh.cpp
   stability_search.cpp)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/parallel.hpp"
+#include "systems/contact_log.hpp"
 #include "systems/particle_euler.hpp"
 #include "systems/particle_implicit_euler.hpp"
 #include "systems/particle_ode.hpp"
@@ -116,9 +117,20 @@ bool ParticleSystem::restore_implicit_warm_start(std::span<const double> dv) {
 void ParticleSystem::restart(double t) noexcept {
   pool_.clear();
   deaths_.clear();
+  if (contacts_) contacts_->clear();
   spring_history_.clear();
   time_ = t;
 }
+
+void ParticleSystem::keep_contacts(std::size_t budget, ContactReaction reaction) {
+  contacts_ = std::make_unique<ContactLog>(budget, reaction);
+}
+
+std::span<const ContactEvent> ParticleSystem::contacts() const noexcept {
+  return contacts_ ? contacts_->events() : std::span<const ContactEvent>{};
+}
+
+std::uint64_t ParticleSystem::contacts_dropped() const noexcept { return contacts_ ? contacts_->dropped() : 0; }
 
 void ParticleSystem::keep_deaths(bool keep) {
   keep_deaths_ = keep;
@@ -230,10 +242,15 @@ void ParticleSystem::collide(const Run& run, Scratch& s) {
       plume::collide(model_.planes[p], s.contact[p].data() + b, run.particles.subspan(b, e - b),
                      StepStart{s.start_x.data() + b, s.start_y.data() + b, s.start_z.data() + b});
     }
-    if (!model_.colliders.empty()) {
-      model_.colliders.collide(run.particles.subspan(b, e - b), start.subspan(b, e - b),
-                               pool_.marks() + run.begin + b);
+    if (model_.colliders.empty()) return;
+    const std::size_t first = run.begin + b;
+    if (!contacts_) {
+      model_.colliders.collide(run.particles.subspan(b, e - b), start.subspan(b, e - b), pool_.marks() + first);
+      return;
     }
+    const ContactSink sink{&contacts_->local(), contacts_->reaction(), first, pool_.serial() + first,
+                           pool_.column(Attribute::inverse_mass) + first};
+    model_.colliders.collide(run.particles.subspan(b, e - b), start.subspan(b, e - b), pool_.marks() + first, &sink);
   });
 }
 
@@ -300,8 +317,10 @@ void ParticleSystem::step(Integrator method, double h) {
   } else {
     advance_range<ParallelExecutor>(method, h, 0, n, *pool_scratch_);
   }
-  // Drains kill particles of pools that do not age, too.
-  if (pool_.has(Attribute::age) || model_.colliders.kills()) timed(sink(timings_.compact), [&] { compact(); });
+  if (contacts_) contacts_->gather();
+  // Drains, and impacts that kill, kill particles of pools that do not age, too.
+  const bool kills = model_.colliders.kills() || (contacts_ && contacts_->reaction().kill);
+  if (pool_.has(Attribute::age) || kills) timed(sink(timings_.compact), [&] { compact(); });
   if (measuring_) {
     for (Scratch& scratch : chunk_scratch_->per_thread) {
       timings_ += scratch.timings;

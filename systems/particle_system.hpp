@@ -45,6 +45,7 @@
 #include <span>
 #include <vector>
 
+#include "core/colliders/contact_event.hpp"
 #include "core/integrator.hpp"
 #include "core/particle_pool.hpp"
 #include "systems/particle_death.hpp"
@@ -61,6 +62,7 @@ inline constexpr std::size_t kChunk = 1024;
 class SpringImplicitEuler;
 class InteractionStep;
 class SphFluid;
+class ContactLog;
 
 class ParticleSystem {
  public:
@@ -91,6 +93,14 @@ class ParticleSystem {
   // deaths(). The record is sized to the pool's capacity once, here.
   void keep_deaths(bool keep);
   [[nodiscard]] std::span<const ParticleDeath> deaths() const noexcept { return deaths_; }
+
+  // With contacts kept, each step records its impacts on the colliders
+  // (core/colliders/contact_event.hpp): the first `budget` in pool order, for contacts(),
+  // the rest counted in contacts_dropped(); and every impacted particle reacts as `reaction`
+  // says, kept or not. Bit-identical at any thread count (systems/contact_log.hpp).
+  void keep_contacts(std::size_t budget, ContactReaction reaction = {});
+  [[nodiscard]] std::span<const ContactEvent> contacts() const noexcept;
+  [[nodiscard]] std::uint64_t contacts_dropped() const noexcept;
 
   // Per-phase timings, summed over the steps taken while measuring (off by default: it
   // costs a few clock reads per chunk).
@@ -151,6 +161,7 @@ class ParticleSystem {
   std::unique_ptr<SphFluid> fluid_;                // the liquid's method, when the model is a fluid
   bool keep_deaths_ = false;
   std::vector<ParticleDeath> deaths_;
+  std::unique_ptr<ContactLog> contacts_;  // the step's impacts, when kept
   bool measuring_ = false;
   StepTimings timings_;
   std::uint64_t particle_steps_ = 0;

@@ -13,8 +13,9 @@ namespace {
 constexpr float kStillNormalSpeed = 1e-6f;
 
 struct Contact {
-  Vec3f point;
+  Vec3f point;   // where the particle is placed
   Vec3f normal;
+  Vec3f hit;     // where its step met the surface
 };
 
 // Where the step meets the surface, if it does.
@@ -33,12 +34,12 @@ bool find_contact(const Collider& c, const Vec3f& p0, const Vec3f& p, Contact& c
     Vec3f point = hit + rest - std::min(rest.dot(normal), 0.0f) * normal;
     const SurfaceDistance there = surface_distance(c, point);
     if (there.distance < 0.0f) point -= there.distance * there.normal;
-    contact = {point, normal};
+    contact = {point, normal, hit};
     return true;
   }
   // Most steps end far from the surface: the distance decides, the normal only where needed.
   if (!(signed_distance(c, p) < c.epsilon)) return false;
-  contact = {p, surface_distance(c, p).normal};
+  contact = {p, surface_distance(c, p).normal, p};
   return true;
 }
 
@@ -49,23 +50,31 @@ Vec3f surface_velocity(const Collider& c, const Vec3f& point) noexcept {
 }  // namespace
 
 ContactResult collide_particle(const Collider& c, const Vec3f& displacement, const ParticleState& start,
-                               ParticleState& now) noexcept {
+                               ParticleState& now, Impact* impact, bool* impacted) noexcept {
   const Vec3f p0 = start.position + displacement;
   Contact contact;
   if (!find_contact(c, p0, now.position, contact)) return ContactResult::none;
-  if (c.kill) return ContactResult::killed;
-  now.position = contact.point;
-
   const Vec3f surface = surface_velocity(c, contact.point);
   const Vec3f relative = now.velocity - surface;
   const Vec3f& n = contact.normal;
   const float vn = n.dot(relative);
+  const auto report = [&] {
+    if (impact == nullptr) return;
+    *impact = {contact.hit, n, std::max(0.0f, -vn)};
+    *impacted = true;
+  };
+  if (c.kill) {
+    report();
+    return ContactResult::killed;
+  }
+  now.position = contact.point;
   if (!(vn < 0.0f)) return ContactResult::touched;
 
   const SurfaceDistance began = surface_distance(c, p0);
   const bool resting =
       began.distance < c.epsilon && began.normal.dot(start.velocity - surface_velocity(c, p0)) > -kStillNormalSpeed;
   const float bounce = resting ? 0.0f : c.restitution;
+  if (!resting) report();
   Vec3f tangential = relative - vn * n;
   if (c.friction > 0.0f) {
     const float speed = tangential.norm();

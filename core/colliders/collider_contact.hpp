@@ -16,7 +16,10 @@
 //   - resting contact: a particle that began the step within epsilon of the surface without
 //     approaching it does not bounce (k_r = 0), so it neither sinks nor jitters; one that
 //     friction brings to a standstill stays where it began (static friction);
-//   - kill: a particle that touches a drain is only reported, for the caller to remove.
+//   - kill: a particle that touches a drain is only reported, for the caller to remove;
+//   - impact: a contact heading in (N . V < 0) that is not a resting one, or any touch of a
+//     drain, is described in `impact` when asked for (contact_event.hpp): the contact point,
+//     N and the speed of impact |N . V| before the response.
 #include "core/colliders/collider.hpp"
 
 namespace plume {
@@ -28,8 +31,16 @@ struct ParticleState {
   Vec3f velocity;
 };
 
-// `start` is the particle at the step's beginning, `now` at its end, updated in place.
+// Where and how hard a particle hit.
+struct Impact {
+  Vec3f point;
+  Vec3f normal;
+  float speed;
+};
+
+// `start` is the particle at the step's beginning, `now` at its end, updated in place. With
+// `impact` given, true is written to `impacted` and the impact to `impact` when there was one.
 ContactResult collide_particle(const Collider& collider, const Vec3f& displacement, const ParticleState& start,
-                               ParticleState& now) noexcept;
+                               ParticleState& now, Impact* impact = nullptr, bool* impacted = nullptr) noexcept;
 
 }  // namespace plume

@@ -82,7 +82,8 @@ void ColliderSet::rebuild() {
 // per particle would be mispredicted half the time where the domain's edge cuts a group).
 constexpr std::size_t kGroup = 16;
 
-std::size_t ColliderSet::collide(const ParticleSpan& now, const ParticleSpan& start, std::uint8_t* dying) const noexcept {
+std::size_t ColliderSet::collide(const ParticleSpan& now, const ParticleSpan& start, std::uint8_t* dying,
+                                const ContactSink* sink) const noexcept {
   const Aabb& domain = grid_.domain();
   const bool everywhere = grid_.has_unbounded();
   std::size_t contacts = 0;
@@ -90,11 +91,27 @@ std::size_t ColliderSet::collide(const ParticleSpan& now, const ParticleSpan& st
     const ParticleState began{{start.x[i], start.y[i], start.z[i]}, {start.vx[i], start.vy[i], start.vz[i]}};
     ParticleState state{{now.x[i], now.y[i], now.z[i]}, {now.vx[i], now.vy[i], now.vz[i]}};
     bool touched = false;
+    bool stuck = false;
     grid_.visit(Aabb::around(began.position, state.position), [&](std::uint32_t k) {
-      if (dying[i] != 0) return;
-      const ContactResult result = collide_particle(colliders_[k], displacement_[k], began, state);
+      if (dying[i] != 0 || stuck) return;
+      Impact impact{};
+      bool impacted = false;
+      const ContactResult result = collide_particle(colliders_[k], displacement_[k], began, state,
+                                                    sink ? &impact : nullptr, &impacted);
       if (result == ContactResult::killed) dying[i] = 1;
       touched = touched || result != ContactResult::none;
+      if (!impacted) return;
+      sink->buffer->record({sink->first + i, k, impact.speed, impact.point, impact.normal, sink->serial[i]});
+      const ContactReaction& reaction = sink->reaction;
+      if (!(impact.speed >= reaction.min_speed)) return;
+      if (reaction.kill) dying[i] = 1;
+      if (reaction.stick) {
+        // Stopped dead where it hit, and no force moves it again: it stays until it dies.
+        state.position = impact.point;
+        state.velocity = Vec3f::Zero();
+        sink->inverse_mass[i] = 0.0f;
+        stuck = true;
+      }
     });
     if (!touched) return;
     ++contacts;

@@ -14,9 +14,20 @@
 
 #include "core/colliders/collider.hpp"
 #include "core/colliders/collider_grid.hpp"
+#include "core/colliders/contact_buffer.hpp"
 #include "core/particle_span.hpp"
 
 namespace plume {
+
+// Where collide() reports impacts (contact_event.hpp) and how the particles react to them,
+// for a span of particles.
+struct ContactSink {
+  ContactBuffer* buffer = nullptr;     // this worker's
+  ContactReaction reaction;
+  std::uint64_t first = 0;             // the pool index of the span's particle 0
+  const std::uint64_t* serial = nullptr;  // the span's serials
+  float* inverse_mass = nullptr;       // the span's, zeroed for particles that stick
+};
 
 class ColliderSet {
  public:
@@ -42,8 +53,10 @@ class ColliderSet {
   void advance(float h);
 
   // After the step: particles of `now` that began it at `start` (the same particles, same
-  // order). Marks killed particles in `dying` (one byte each). Returns the contacts.
-  std::size_t collide(const ParticleSpan& now, const ParticleSpan& start, std::uint8_t* dying) const noexcept;
+  // order). Marks killed particles in `dying` (one byte each). With a sink, records every
+  // impact in it and applies its reaction. Returns the contacts.
+  std::size_t collide(const ParticleSpan& now, const ParticleSpan& start, std::uint8_t* dying,
+                      const ContactSink* sink = nullptr) const noexcept;
 
   // The broad phase's cell count, for the benchmarks' report.
   [[nodiscard]] std::size_t grid_cells() const noexcept { return grid_.cells(); }

@@ -66,6 +66,7 @@ Effect build_effect(const EffectSpec& d, const SceneContext& scene) {
     Effect operator()(const EmitterEffect& e) const {
       std::vector<LayerBlueprint> layers;
       layers.push_back(emitter_effect_layer(d.type, e.parameters, context));
+      if (e.parameters.on_collision) add_on_collision(layers, 0, *e.parameters.on_collision, e.parameters.gravity, context);
       return Effect(d.name, d.type, e.parameters.blend, d.placement, std::move(layers), seed);
     }
     Effect operator()(const FireworksEffect& e) const {

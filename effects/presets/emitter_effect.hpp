@@ -22,6 +22,7 @@
 
 #include "core/vec3.hpp"
 #include "effects/presets/layer_blueprint.hpp"
+#include "effects/presets/on_collision.hpp"
 #include "effects/presets/preset_parameter.hpp"
 #include "effects/scene/parameter_values.hpp"
 #include "emitters/burst.hpp"
@@ -64,6 +65,7 @@ struct EmitterEffectParameters {
   std::optional<float> ground;
   float ground_restitution = 0.0f;
   float ground_friction = 0.0f;
+  std::optional<OnCollision> on_collision;  // impacts on colliders: kill, stick, splash
   // Budget and blending.
   std::uint64_t max_particles = 10000;
   BlendMode blend = BlendMode::alpha;

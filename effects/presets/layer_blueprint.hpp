@@ -14,6 +14,7 @@
 #include "core/plane_collider.hpp"
 #include "emitters/death_burst.hpp"
 #include "emitters/emitter.hpp"
+#include "emitters/impact_burst.hpp"
 #include "systems/particle_model.hpp"
 
 namespace plume {
@@ -25,6 +26,12 @@ struct LayerBlueprint {
   std::optional<Emitter> emitter;
   std::optional<DeathBurst> death_burst;  // each death bursts into layer burst_target
   std::size_t burst_target = 0;
+  // "on_collision": how particles react to impacts, the impacts a step keeps (at most
+  // contact_budget), and the layer they burst into (effects/presets/on_collision.hpp).
+  std::optional<ContactReaction> reaction;
+  std::size_t contact_budget = 0;
+  std::optional<ImpactBurst> impact_burst;  // each kept impact bursts into layer impact_target
+  std::size_t impact_target = 0;
   float stretch = 0.0f;  // s: the renderer draws streaks over this long a path; 0 round sprites
 };
 

@@ -73,6 +73,14 @@ FaultPolicy parse_guard(const JsonNode& node) {
   return guard;
 }
 
+std::size_t parse_collision_events(const JsonNode& node) {
+  const JsonObject o = node.object({"budget"});
+  const JsonNode budget = o.at("budget");
+  const std::uint64_t n = budget.unsigned_integer();
+  if (n > 10'000'000) budget.fail("expected at most 10000000 collision events a step, got " + budget.describe());
+  return static_cast<std::size_t>(n);
+}
+
 std::vector<EffectSpec> parse_effects(const JsonNode& array) {
   std::vector<EffectSpec> effects;
   std::map<std::string, std::string, std::less<>> pointer_of_name;
@@ -92,7 +100,8 @@ SceneData parse_scene_data(std::string_view text, std::string_view source_name) 
   const nlohmann::json document = parse_json_document(text, source);
   const JsonObject o = JsonNode(document, "", source).object({"dt", "substeps", "fps", "steps", "duration",
                                                               "integrator", "seed", "threads", "camera", "forces",
-                                                              "planes", "colliders", "guard", "effects"});
+                                                              "planes", "colliders", "collision_events", "guard",
+                                                              "effects"});
   SceneData scene;
   scene.fps = o.get("fps", scene.fps, &JsonNode::positive_number);
   scene.dt = o.get("dt", scene.dt, &JsonNode::positive_number);
@@ -116,6 +125,7 @@ SceneData parse_scene_data(std::string_view text, std::string_view source_name) 
   if (const auto forces = o.find("forces")) scene.forces = parse_forces(*forces);
   if (const auto planes = o.find("planes")) scene.planes = parse_planes(*planes);
   if (const auto colliders = o.find("colliders")) scene.colliders = parse_colliders(*colliders);
+  if (const auto events = o.find("collision_events")) scene.collision_events = parse_collision_events(*events);
   if (const auto guard = o.find("guard")) scene.guard = parse_guard(*guard);
   if (const auto effects = o.find("effects")) scene.effects = parse_effects(*effects);
   return scene;

@@ -2,7 +2,7 @@
 // A scene: the effects to build and the settings to step them with, read from JSON.
 //   {"fps": 60, "substeps": 4, "duration": 10, "integrator": "symplectic_euler", "seed": 1,
 //    "threads": 0, "camera": {...}, "forces": [...], "planes": [...],
-//    "colliders": [...],
+//    "colliders": [...], "collision_events": {"budget": 1024},
 //    "guard": {"on_fault": "stop", "max_position": 1e6, "max_speed": 1e5}, "effects": [...]}
 // Every key is optional (the defaults are the member initialisers below); unknown keys
 // are rejected at every level, and comments are allowed. The step is "dt" seconds, or
@@ -40,6 +40,8 @@ struct SceneData {
   std::vector<Plane> planes;
   std::vector<Collider> colliders;  // after the planes (collider_parsers.hpp)
   FaultPolicy guard;  // what the numerical guard does with a particle gone bad
+  // Impacts on colliders the World reports per step (World::collisions); 0: none.
+  std::size_t collision_events = 0;
   std::vector<EffectSpec> effects;  // names unique
 };
 

@@ -38,10 +38,26 @@ void Effect::measure_phases(bool on) {
   }
 }
 
+void Effect::report_contacts(std::size_t budget) {
+  reported_contacts_ = budget;
+  for (EffectLayer& layer : layers_) {
+    if (layer.system) keep_contacts(layer);
+  }
+}
+
+// A layer keeps impacts for its "on_collision" and for the host, the larger budget of the two.
+void Effect::keep_contacts(EffectLayer& layer) const {
+  const LayerBlueprint& b = layer.blueprint;
+  if (!b.reaction && reported_contacts_ == 0) return;
+  if (layer.system->colliders().empty()) return;
+  layer.system->keep_contacts(std::max(b.contact_budget, reported_contacts_), b.reaction.value_or(ContactReaction{}));
+}
+
 void Effect::allocate() {
   for (EffectLayer& layer : layers_) {
     layer.system.emplace(layer.blueprint.pool, layer.blueprint.model, time_);
     layer.system->keep_deaths(layer.blueprint.death_burst.has_value());
+    keep_contacts(layer);
     layer.system->measure_phases(measuring_);
   }
   stage_ = Stage::running;
@@ -148,6 +164,17 @@ void Effect::emit(double dt, std::uint64_t& allowance) {
         const std::span<const ParticleDeath> deaths = layer.system->deaths();
         const std::uint64_t asked = static_cast<std::uint64_t>(deaths.size()) * b.death_burst->count;
         const std::uint64_t spawned = burst_deaths(*b.death_burst, deaths, target.pool(), layer.seed, take(asked, allowance));
+        allowance -= std::min(allowance, spawned);
+        spawned_ += spawned;
+      }
+      if (b.impact_burst) {
+        ParticleSystem& target = *layers_[b.impact_target].system;
+        const std::span<const ContactEvent> impacts = layer.system->contacts();
+        std::uint64_t asked = 0;
+        for (const ContactEvent& impact : impacts) asked += impact.speed >= b.impact_burst->min_speed ? b.impact_burst->count : 0;
+        // The children's own layer's stream: it has no emitter of its own to share it with.
+        const std::uint64_t spawned = burst_impacts(*b.impact_burst, impacts, target.pool(), layers_[b.impact_target].seed,
+                                                    take(asked, allowance));
         allowance -= std::min(allowance, spawned);
         spawned_ += spawned;
       }

@@ -4,8 +4,9 @@
 // A preset effect (smoke, fire, snow, fireworks) holds nothing until the step in which its
 // start falls: then each layer's pool is allocated at the capacity its blueprint chose,
 // once. Each step then runs, in a fixed order: every layer's particle step (integrate,
-// collide, age, compact; deaths recorded where a layer bursts them), the death bursts in
-// layer order, and the emitters for the part of the step inside [start, end). After end,
+// collide, age, compact; deaths recorded where a layer bursts them, impacts where it reacts
+// to them), the death and impact bursts in layer order, and the emitters for the part of
+// the step inside [start, end). After end,
 // once every layer is empty, the pools are released and the effect costs nothing more.
 //
 // A "particles", "cloth" or "jello" effect is a fixed set built with the scene and stepped
@@ -79,6 +80,10 @@ class Effect {
   void cap_particles(std::size_t most);
   // Measure per-phase timings of every layer (from now on, and for pools allocated later).
   void measure_phases(bool on);
+  // Keep at least `budget` impacts a step in every layer that collides (from now on, and for
+  // pools allocated later), for the host's collision events; a layer's "on_collision" may
+  // keep more. Call before the first step.
+  void report_contacts(std::size_t budget);
 
   [[nodiscard]] const std::string& name() const noexcept { return name_; }
   [[nodiscard]] const std::string& type() const noexcept { return type_; }
@@ -115,6 +120,7 @@ class Effect {
   friend struct CheckpointAccess;  // effects/checkpoint: saves and restores the whole state
 
   void allocate();
+  void keep_contacts(EffectLayer& layer) const;
   void emit(double dt, std::uint64_t& allowance);
   void release();
   [[nodiscard]] Vec3f emitter_position_at(double t) const noexcept;
@@ -132,6 +138,7 @@ class Effect {
   bool fixed_set_ = false;  // "particles", "cloth", "jello": no emitters, never reused
   bool reusable_ = false;
   bool measuring_ = false;
+  std::size_t reported_contacts_ = 0;  // report_contacts' budget
   std::uint64_t budget_limited_ = 0;
   std::uint64_t spawned_ = 0;
   std::size_t peak_alive_ = 0;

@@ -45,6 +45,8 @@ void World::set_view(const Camera& camera, float aspect) { impl_->set_view(camer
 
 std::span<const WorldEvent> World::events() const noexcept { return impl_->events(); }
 std::uint64_t World::events_dropped() const noexcept { return impl_->events_dropped(); }
+std::span<const CollisionEvent> World::collisions() const noexcept { return impl_->collisions(); }
+std::uint64_t World::collisions_dropped() const noexcept { return impl_->collisions_dropped(); }
 std::span<const NumericalFault> World::faults() const noexcept { return impl_->faults(); }
 std::span<const ParticleView> World::particles() const noexcept { return impl_->particles(); }
 std::span<const PlaneView> World::planes() const noexcept { return impl_->planes(); }

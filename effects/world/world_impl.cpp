@@ -92,7 +92,8 @@ constexpr double kStepTolerance = 1e-9;
 WorldImpl::WorldImpl(SceneData scene, WorldOptions options)
     : dt_(checked_dt(scene.dt)), fps_(scene.fps), integrator_(scene.integrator), camera_(scene.camera),
       seed_(scene.seed), forces_(std::move(scene.forces)), planes_(std::move(scene.planes)), colliders_(std::move(scene.colliders)),
-      scene_effects_(std::move(scene.effects)), options_(checked(std::move(options))), guard_(scene.guard) {
+      scene_effects_(std::move(scene.effects)), options_(checked(std::move(options))), guard_(scene.guard),
+      collision_budget_(scene.collision_events) {
   if (options_.arena != nullptr) {
     arena_ = options_.arena;
   } else {
@@ -110,6 +111,7 @@ WorldImpl::WorldImpl(SceneData scene, WorldOptions options)
     Effect effect = build_effect(description, context);
     if (slot.rules.max_particles != 0) effect.cap_particles(slot.rules.max_particles);
     effect.measure_phases(options_.measure_phases);
+    effect.report_contacts(collision_budget_);
     for (const EffectLayer& layer : effect.layers()) {
       std::vector<std::uint32_t>& ends = slot.spring_ends.emplace_back();
       if (!layer.system) continue;
@@ -118,6 +120,7 @@ WorldImpl::WorldImpl(SceneData scene, WorldOptions options)
     add_slot(std::move(effect), std::move(slot));
   }
   events_.reserve(options_.max_events);
+  collisions_.reserve(collision_budget_ * static_cast<std::size_t>(options_.max_steps_per_advance));
   reserve_views();
   update_views();
 }
@@ -157,6 +160,8 @@ void WorldImpl::reserve_views() {
 // by trigger() or stop(), stay for the host to read with this call's.
 void WorldImpl::begin_events() noexcept {
   events_.erase(events_.begin(), events_.begin() + static_cast<std::ptrdiff_t>(events_seen_));
+  collisions_.clear();
+  collisions_dropped_ = 0;
 }
 
 EffectRules WorldImpl::rules_for(std::string_view name, std::string_view type) const {
@@ -203,6 +208,7 @@ WorldImpl::Template& WorldImpl::add_template(EffectSpec description) {
                                   " effect is a fixed set built with the scene, not an emitter");
     }
     instance.measure_phases(options_.measure_phases);
+    instance.report_contacts(collision_budget_);
     add_slot(std::move(instance), Slot{rules, 0, false, false});
   }
   templates_.push_back(std::move(t));
@@ -365,6 +371,7 @@ void WorldImpl::step_effect(std::size_t s, std::uint64_t& allowance) {
   const std::uint64_t overflowed = effect.overflowed();
   const std::uint64_t limited = effect.budget_limited();
   effect.step(integrator_, h, allowance);
+  collect_collisions(s);
   guard_effect(s, h);
   const EffectHandle handle(static_cast<std::uint32_t>(s), slot.generation);
   const double now = time_ + dt_;
@@ -385,6 +392,30 @@ void WorldImpl::step_effect(std::size_t s, std::uint64_t& allowance) {
   if (effect.stage() == Effect::Stage::finished) {
     slot.in_use = false;
     record({WorldEvent::Kind::effect_finished, handle, now, 0, to_float3(effect.emitter_position())});
+  }
+}
+
+// Each layer's impacts come in pool order; the scene's colliders are the first of every
+// layer's set, so a shape index below their count names one.
+void WorldImpl::collect_collisions(std::size_t s) noexcept {
+  if (collision_budget_ == 0) return;
+  const Effect& effect = effects_[s];
+  const EffectHandle handle(static_cast<std::uint32_t>(s), slots_[s].generation);
+  const double now = time_ + dt_;
+  for (std::size_t l = 0; l < effect.layers().size(); ++l) {
+    const ParticleSystem* system = effect.system(l);
+    if (system == nullptr) continue;
+    collisions_dropped_ += system->contacts_dropped();
+    for (const ContactEvent& c : system->contacts()) {
+      if (step_collisions_ == collision_budget_) {
+        ++collisions_dropped_;
+        continue;
+      }
+      ++step_collisions_;
+      const ColliderHandle scene_collider = c.collider < colliders_.size() ? ColliderHandle(c.collider) : ColliderHandle{};
+      collisions_.push_back({handle, scene_collider, static_cast<std::uint32_t>(l), c.collider, now,
+                             to_float3(c.position), to_float3(c.normal), c.speed, c.serial});
+    }
   }
 }
 
@@ -416,6 +447,7 @@ void WorldImpl::step_once() {
   const std::uint64_t budget = options_.particle_budget;
   const std::uint64_t live = alive();
   std::uint64_t allowance = budget == 0 ? std::numeric_limits<std::uint64_t>::max() : budget - std::min(budget, live);
+  step_collisions_ = 0;
   arena_->execute([&] {
     for (std::size_t s = 0; s < effects_.size(); ++s) {
       if (slots_[s].in_use) step_effect(s, allowance);

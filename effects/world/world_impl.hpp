@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <plume/collider_handle.hpp>
+#include <plume/collision_event.hpp>
 #include <plume/effect_handle.hpp>
 #include <plume/effect_rules.hpp>
 #include <plume/effect_stats.hpp>
@@ -95,6 +96,8 @@ class WorldImpl {
   // calls made before it.
   [[nodiscard]] std::span<const WorldEvent> events() const noexcept { return events_; }
   [[nodiscard]] std::uint64_t events_dropped() const noexcept { return events_dropped_; }
+  [[nodiscard]] std::span<const CollisionEvent> collisions() const noexcept { return collisions_; }
+  [[nodiscard]] std::uint64_t collisions_dropped() const noexcept { return collisions_dropped_; }
   // Every fault the numerical guard found, oldest first (the scene's "guard" says whether
   // the effect was stopped or the bad particles removed).
   [[nodiscard]] std::span<const NumericalFault> faults() const noexcept { return faults_; }
@@ -152,6 +155,7 @@ class WorldImpl {
   void step_effect(std::size_t slot, std::uint64_t& allowance);
   void guard_effect(std::size_t slot, double h);
   void record(const WorldEvent& event) noexcept;
+  void collect_collisions(std::size_t slot) noexcept;
   void update_culling() noexcept;
   void update_views();
   void reserve_views();
@@ -186,6 +190,11 @@ class WorldImpl {
   std::vector<WorldEvent> events_;
   std::size_t events_seen_ = 0;  // events_[0, events_seen_) were handed out by the last step
   std::uint64_t events_dropped_ = 0;
+  // Impacts of the last step() or advance(): at most collision_budget_ a step, in slot order.
+  std::size_t collision_budget_ = 0;
+  std::vector<CollisionEvent> collisions_;
+  std::size_t step_collisions_ = 0;  // kept in the step being taken
+  std::uint64_t collisions_dropped_ = 0;
   std::vector<ParticleView> views_;
   std::vector<PlaneView> planes_view_;
   std::optional<Camera> view_;

@@ -41,6 +41,7 @@
 
 #include <plume/camera.hpp>
 #include <plume/collider_handle.hpp>
+#include <plume/collision_event.hpp>
 #include <plume/effect_handle.hpp>
 #include <plume/effect_rules.hpp>
 #include <plume/effect_stats.hpp>
@@ -134,6 +135,11 @@ class World {
   // calls made before it.
   [[nodiscard]] std::span<const WorldEvent> events() const noexcept;
   [[nodiscard]] std::uint64_t events_dropped() const noexcept;
+  // The impacts on colliders of the last step() or advance() (every step of it, each up to
+  // the scene's "collision_events" budget), and those past the budget. Empty, and none
+  // dropped, for a scene without a budget.
+  [[nodiscard]] std::span<const CollisionEvent> collisions() const noexcept;
+  [[nodiscard]] std::uint64_t collisions_dropped() const noexcept;
   // Every fault the numerical guard found, oldest first (the scene's "guard" says whether
   // the effect was stopped or the bad particles removed).
   [[nodiscard]] std::span<const NumericalFault> faults() const noexcept;

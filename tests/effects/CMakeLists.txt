@@ -7,6 +7,7 @@ set(plume_world_test_sources
   world/world_advance_test.cpp
   world/world_budget_test.cpp
   world/world_colliders_test.cpp
+  world/world_collision_events_test.cpp
   world/world_culling_test.cpp
   world/world_guard_test.cpp
   world/world_test.cpp

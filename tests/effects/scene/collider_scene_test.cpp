@@ -13,6 +13,7 @@
 
 #include <plume/scene_error.hpp>
 
+#include "effects/presets/effect_builder.hpp"
 #include "effects/presets/particles_effect.hpp"
 #include "effects/scene/scene_data.hpp"
 
@@ -85,20 +86,50 @@ TEST(ColliderScene, BadShapesAreNamedByTheirPath) {
   EXPECT_EQ(error_of(R"({"colliders": [{"type": "cone"}]})").rfind("rocks.json: /colliders/0/type: ", 0), 0u);
 }
 
-TEST(ColliderScene, TheCollidersSceneKeepsItsRainOnTheTerrain) {
+TEST(ColliderScene, BadCollisionKeysNameTheirPath) {
+  const auto snow = [](const std::string& on_collision) {
+    return error_of(R"({"effects": [{"type": "snow", "on_collision": )" + on_collision + "}]}");
+  };
+  EXPECT_EQ(snow(R"({"spread": 120})"),
+            "rocks.json: /effects/0/on_collision/spread: expected a spread in [0, 90] degrees about the surface "
+            "normal, got 120");
+  EXPECT_EQ(snow(R"({"kill": 1})"), "rocks.json: /effects/0/on_collision/kill: expected true or false, got 1");
+  EXPECT_EQ(snow(R"({"kill": true, "stick": true})"),
+            "rocks.json: /effects/0/on_collision/stick: a particle that is killed on impact cannot also stick: give "
+            "kill or stick");
+  EXPECT_EQ(snow(R"({"count": -2})").rfind("rocks.json: /effects/0/on_collision/count: ", 0), 0u);
+  EXPECT_EQ(snow(R"({"spawn": ""})"),
+            "rocks.json: /effects/0/on_collision/spawn: expected the children's layer name, got an empty string");
+  EXPECT_EQ(snow(R"({"budget": 0})").rfind("rocks.json: /effects/0/on_collision/budget: ", 0), 0u);
+  EXPECT_EQ(snow(R"({"lifetime": [0, 1]})").rfind("rocks.json: /effects/0/on_collision/lifetime: ", 0), 0u);
+  EXPECT_EQ(snow(R"({"bounce": 1})").rfind("rocks.json: /effects/0/on_collision/bounce: unknown key", 0), 0u);
+  EXPECT_EQ(snow("[]").rfind("rocks.json: /effects/0/on_collision: ", 0), 0u);
+  EXPECT_EQ(error_of(R"({"collision_events": {"budget": -1}})").rfind("rocks.json: /collision_events/budget: ", 0), 0u);
+  EXPECT_EQ(error_of(R"({"collision_events": {}})"), "rocks.json: /collision_events: missing key \"budget\"");
+  EXPECT_EQ(error_of(R"({"collision_events": {"budget": 64}, "effects": [{"type": "snow", "on_collision": null}]})"),
+            "no error");
+}
+
+TEST(ColliderScene, TheCollidersSceneKeepsItsRainAndSplashesOnTheTerrain) {
   const SceneData scene = load_scene_data(PLUME_SCENES_DIR "/colliders.json");
-  ASSERT_EQ(scene.colliders.size(), 6u);
+  ASSERT_EQ(scene.colliders.size(), 7u);
+  EXPECT_TRUE(std::holds_alternative<LevelSet>(scene.colliders[6].shape));
   const auto& terrain = std::get<HeightField>(scene.colliders[0].shape);
   EXPECT_EQ(terrain.columns, 64u);
   EXPECT_EQ(terrain.rows, 64u);
-  const auto& rain = std::get<ParticlesEffect>(scene.effects[0].kind);
-  ParticleSystem system = build_system(rain, scene.forces, scene.planes, scene.colliders);
-  for (int s = 0; s < 60; ++s) system.step(scene.integrator, scene.dt);
-  const ParticlePool& pool = system.pool();
+  ASSERT_EQ(scene.effects[0].name, "rain");
+  Effect rain = build_effect(scene.effects[0], SceneContext{scene.forces, scene.planes, scene.dt, scene.seed, scene.colliders});
+  // 1 s: the rain lands from 0.55 s on and splashes.
+  for (int s = 0; s < 240; ++s) rain.step(scene.integrator, scene.dt);
+  ASSERT_EQ(rain.layers().size(), 2u);
+  EXPECT_GT(rain.system(1)->pool().alive(), 100u) << "splashes";
   std::size_t under = 0;
-  for (std::size_t i = 0; i < pool.alive(); ++i) {
-    const Vec3f p(pool.column(Attribute::px)[i], pool.column(Attribute::py)[i], pool.column(Attribute::pz)[i]);
-    under += surface_distance(scene.colliders[0], p).distance < -1e-3f ? 1 : 0;
+  for (std::size_t layer = 0; layer < 2; ++layer) {
+    const ParticlePool& pool = rain.system(layer)->pool();
+    for (std::size_t i = 0; i < pool.alive(); ++i) {
+      const Vec3f p(pool.column(Attribute::px)[i], pool.column(Attribute::py)[i], pool.column(Attribute::pz)[i]);
+      under += surface_distance(scene.colliders[0], p).distance < -1e-3f ? 1 : 0;
+    }
   }
   EXPECT_EQ(under, 0u);
 }
