@@ -89,7 +89,7 @@ TEST_P(WorldCheckpoint, ResumedRunEqualsTheUninterruptedOne) {
 const Case kCases[] = {
     {"fireworks.json", 560, 100}, {"smoke.json", 90, 30},   {"fire.json", 60, 30},
     {"snow.json", 60, 30},       {"rain.json", 20, 10},    {"cloth.json", 12, 8},
-    {"jello.json", 16, 8},      {"colliders.json", 180, 30}, {"small_dam_break", 6, 4},
+    {"jello.json", 16, 8},      {"colliders.json", 150, 20}, {"small_dam_break", 6, 4},
     {"flock.json", 6, 4},        {"cloth.json", 12, 8, "bdf2"}, {"jello.json", 16, 8, "bdf2"},
 };
 

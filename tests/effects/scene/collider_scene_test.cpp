@@ -101,7 +101,8 @@ TEST(ColliderScene, BadCollisionKeysNameTheirPath) {
   EXPECT_EQ(snow(R"({"spawn": ""})"),
             "rocks.json: /effects/0/on_collision/spawn: expected the children's layer name, got an empty string");
   EXPECT_EQ(snow(R"({"budget": 0})").rfind("rocks.json: /effects/0/on_collision/budget: ", 0), 0u);
-  EXPECT_EQ(snow(R"({"lifetime": [0, 1]})").rfind("rocks.json: /effects/0/on_collision/lifetime: ", 0), 0u);
+  EXPECT_EQ(snow(R"({"lifetime": [0, 1]})"),
+            "rocks.json: /effects/0/on_collision/lifetime/0: expected a positive number, got 0");
   EXPECT_EQ(snow(R"({"bounce": 1})").rfind("rocks.json: /effects/0/on_collision/bounce: unknown key", 0), 0u);
   EXPECT_EQ(snow("[]").rfind("rocks.json: /effects/0/on_collision: ", 0), 0u);
   EXPECT_EQ(error_of(R"({"collision_events": {"budget": -1}})").rfind("rocks.json: /collision_events/budget: ", 0), 0u);

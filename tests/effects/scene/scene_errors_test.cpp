@@ -39,7 +39,7 @@ TEST(EffectsSceneErrors, UnknownKeySuggestsTheNearestValidKey) {
 TEST(EffectsSceneErrors, UnknownKeyFarFromAnyListsTheValidKeys) {
   EXPECT_EQ(error_of(R"({"lights": {}})"),
             "rain.json: /lights: unknown key (valid keys: dt, substeps, fps, steps, duration, integrator, seed, threads, "
-            "camera, forces, planes, colliders, guard, effects)");
+            "camera, forces, planes, colliders, collision_events, guard, effects)");
   EXPECT_EQ(effect_error(R"("particles": [{"colour": 1}])"),
             "rain.json: /effects/1/particles/0/colour: unknown key (valid keys: x, v, mass)");
 }
