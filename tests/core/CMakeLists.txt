@@ -8,6 +8,7 @@ plume_test_binary(plume_core_tests
   spring_set_test.cpp
   plane_collider_test.cpp
   colliders/collider_grid_test.cpp
+  colliders/contact_buffer_test.cpp
   colliders/collider_response_test.cpp
   colliders/collider_shapes_test.cpp
   colliders/level_set_test.cpp
