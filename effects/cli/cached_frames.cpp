@@ -21,7 +21,8 @@ CachedFrames::CachedFrames(const World& world, fs::path folder, std::uint64_t fi
     EffectStyle& style = effects_.emplace_back(EffectStyle{effect.name(), {}});
     for (const EffectLayer& layer : effect.layers()) {
       LayerStyle& layer_style = style.layers.emplace_back(LayerStyle{
-          layer.blueprint.name, effect.blend(), layer.blueprint.stretch, layer.blueprint.pool.groups, {}});
+          layer.blueprint.name, effect.blend(), layer.blueprint.stretch, layer.blueprint.sprite,
+          layer.blueprint.lit, layer.blueprint.pool.groups, {}});
       // A fixed set's springs, known from the start, as the World hands them out.
       if (!layer.system) continue;
       for (const DampedSpring& spring : layer.system->model().springs.springs()) {
@@ -129,6 +130,8 @@ std::span<const ParticleView> CachedFrames::at_step(std::uint64_t step) {
       view.id = columns.id;
       view.springs = style.springs;
       view.stretch = style.stretch;
+      view.sprite = style.sprite;
+      view.lit = style.lit;
       views_.push_back(view);
     }
   }

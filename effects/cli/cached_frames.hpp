@@ -4,9 +4,9 @@
 // from the files (position, velocity, colour, alpha, size, age, id, and each particle's
 // place in its pool); what the scene decides comes from a World built from the scene and
 // never stepped: the effects and their layers in the World's order, each layer's blend
-// mode, streak length and columns (a layer without colour or size columns is drawn in the
-// renderer's defaults, whatever the file holds for them), the springs of cloth and jello,
-// the camera and the ground. The views handed out are those the World would have handed
+// mode, streak length, sprite texture, whether the light shades it, and columns (a layer
+// without colour or size columns is drawn in the renderer's defaults, whatever the file
+// holds for them), the springs of cloth and jello, the camera and the ground. The views handed out are those the World would have handed
 // out at that step, so each frame draws to the same bytes.
 //
 // Every file is checked against the run: its fingerprint (scene, dt, integrator, seed),
@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include <plume/sprite_shape.hpp>
 #include <plume/world.hpp>
 
 #include "core/particle_pool.hpp"
@@ -47,6 +48,8 @@ class CachedFrames {
     std::string layer;
     BlendMode blend = BlendMode::alpha;
     float stretch = 0.0f;
+    SpriteShape sprite = SpriteShape::round;
+    bool lit = false;
     ColumnGroup groups{};
     std::vector<std::uint32_t> springs;
   };
