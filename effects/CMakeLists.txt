@@ -27,6 +27,7 @@ target_sources(plume_engine PRIVATE
   scene/scene_data.cpp
   scene/tableau_file.cpp
   scene/text_file.cpp
+  scene/trail_values.cpp
   world/camera_view.cpp
   world/effect.cpp
   world/effect_rules.cpp

@@ -43,9 +43,18 @@ RenderQuality quality_value(std::string_view option, std::string_view text) {
   throw UsageError(std::string(option) + ": expected draft or final, got " + quoted(text));
 }
 
+int motion_blur_value(std::string_view option, std::string_view text) {
+  const auto value = to_unsigned(text);
+  if (!value || *value == 0 || *value > kMaxMotionBlurSamples) {
+    throw UsageError(std::string(option) + ": expected a whole number of samples from 1 to " +
+                     std::to_string(kMaxMotionBlurSamples) + ", got " + quoted(text));
+  }
+  return static_cast<int>(*value);
+}
+
 using Option = OptionSpec<RenderOptions>;
 
-constexpr std::array<Option, 15> kOptions = {{
+constexpr std::array<Option, 16> kOptions = {{
     {"--out", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.out = file_value(n, v); }},
     {"--frames", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.frames = frames_value(n, v); }},
     {"--duration", true,
@@ -71,6 +80,8 @@ constexpr std::array<Option, 15> kOptions = {{
      [](RenderOptions& o, std::string_view n, std::string_view v) { o.checkpoint = file_value(n, v); }},
     {"--quality", true,
      [](RenderOptions& o, std::string_view n, std::string_view v) { o.quality = quality_value(n, v); }},
+    {"--motion-blur", true,
+     [](RenderOptions& o, std::string_view n, std::string_view v) { o.motion_blur = motion_blur_value(n, v); }},
 }};
 
 }  // namespace

@@ -16,6 +16,8 @@ namespace plume::cli {
 // The most frames one render may have, however they are asked for (--frames, --duration,
 // the scene's length): a clip longer than a day of frames at 60 fps is a typo, not a clip.
 inline constexpr std::uint64_t kMaxRenderFrames = 5'184'000;
+// The most motion-blur samples a frame: each costs a draw and 1/N of a frame's steps.
+inline constexpr std::uint64_t kMaxMotionBlurSamples = 64;
 
 struct RenderOptions {
   std::optional<std::string> scene;  // none: the built-in showcase
@@ -35,6 +37,7 @@ struct RenderOptions {
   std::optional<std::string> resume;         // a checkpoint at a frame boundary to start from
   std::optional<std::string> checkpoint;     // the state after the last frame rendered
   RenderQuality quality = RenderQuality::final;  // draft: no float target, no bloom
+  int motion_blur = 1;  // samples a frame, each after 1/N of the frame's time, averaged
 };
 
 // `args` follow the word "render". Returns nothing for --help.

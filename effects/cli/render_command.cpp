@@ -140,6 +140,9 @@ void print_summary(std::FILE* out, const RenderOptions& options, const FrameName
   std::fprintf(out, "quality    %s\n", options.quality == RenderQuality::final
                                            ? "final (float target, bloom, filmic tone map)"
                                            : "draft (8-bit, no bloom)");
+  if (options.motion_blur > 1) {
+    std::fprintf(out, "blur       %d samples a frame, averaged\n", options.motion_blur);
+  }
   std::fprintf(out, "particles  %zu in the last frame, %zu at most\n", totals.last_particles, totals.peak_particles);
   std::fprintf(out, "simulate   %.2f ms per frame\n", per_frame(totals.simulate));
   std::fprintf(out, "render     %.2f ms per frame (draw and read back %.2f, video and hand-off %.2f)\n",
@@ -233,22 +236,33 @@ void render(const RenderOptions& options, std::FILE* out) {
   const auto start = Clock::now();
   std::size_t faults_seen = 0;
   std::uint64_t drawn = 0;
+  // With motion blur a frame is simulated in N parts, drawn after each; frames outside the
+  // range are simulated the same way, so the frames drawn see the same simulation.
+  const int samples = options.motion_blur;
   for (std::uint64_t i = first_frame; i <= range.last; ++i) {
     stop_if_requested();
-    auto t = Clock::now();
-    world.advance(frame_dt);
-    stop_on_fault(world, faults_seen);
-    totals.simulate += seconds_since(t);
-    if (!range.contains(i)) continue;
+    const bool drawn_frame = range.contains(i);
+    const Image* image = nullptr;
+    for (int sample = 0; sample < samples; ++sample) {
+      auto t = Clock::now();
+      world.advance(frame_dt / samples);
+      stop_on_fault(world, faults_seen);
+      totals.simulate += seconds_since(t);
+      if (!drawn_frame) continue;
+      t = Clock::now();
+      arena.execute([&] { image = renderer.render_sample(render_scene_of(world), sample, samples); });
+      totals.draw += seconds_since(t);
+    }
+    // A frame not drawn still gives its trails their newest points.
+    if (!drawn_frame) {
+      arena.execute([&] { renderer.observe(render_scene_of(world)); });
+      continue;
+    }
     totals.last_particles = world.alive();
     totals.peak_particles = std::max(totals.peak_particles, totals.last_particles);
 
-    t = Clock::now();
-    const Image* image = nullptr;
-    arena.execute([&] { image = &renderer.render(render_scene_of(world)); });
-    totals.draw += seconds_since(t);
+    auto t = Clock::now();
 
-    t = Clock::now();
     if (video) video->write(*image);
     if (sheet) sheet->add(i, *image);
     pipeline.submit(*image, [staged = staging.staged(names.file_name(i)), name = names(i)](const Image& frame) {

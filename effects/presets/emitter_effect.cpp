@@ -44,6 +44,7 @@ constexpr std::array kParameters = {
     parameter<&P::max_particles, particle_budget>("max_particles", "pool cap; spawns beyond it are dropped and counted"),
     parameter<&P::blend, blend_mode>("blend", "how the renderer blends: additive or alpha"),
     parameter<&P::stretch, &JsonNode::non_negative_real>("stretch", "sprites drawn as streaks along the velocity over the path of this many s; 0 round"),
+    parameter<&P::trail, trail_look>("trail", "a ribbon behind each particle: {\"length\": points, \"width\": m, \"fade\": exponent}"),
 };
 
 }  // namespace
@@ -91,6 +92,7 @@ LayerBlueprint emitter_effect_layer(std::string_view preset, const EmitterEffect
   layer.model = std::move(model);
   layer.emitter = std::move(emitter);
   layer.stretch = p.stretch;
+  layer.trail = p.trail;
   return layer;
 }
 

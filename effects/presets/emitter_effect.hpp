@@ -19,11 +19,13 @@
 #include <vector>
 
 #include <plume/blend_mode.hpp>
+#include <plume/trail_look.hpp>
 
 #include "core/vec3.hpp"
 #include "effects/presets/layer_blueprint.hpp"
 #include "effects/presets/preset_parameter.hpp"
 #include "effects/scene/parameter_values.hpp"
+#include "effects/scene/trail_values.hpp"
 #include "emitters/burst.hpp"
 #include "emitters/float_range.hpp"
 #include "emitters/spawn_shape.hpp"
@@ -68,6 +70,7 @@ struct EmitterEffectParameters {
   std::uint64_t max_particles = 10000;
   BlendMode blend = BlendMode::alpha;
   float stretch = 0.0f;
+  TrailLook trail;
 };
 
 // The parameters every one-emitter preset takes, in the order `plume effects` lists them.

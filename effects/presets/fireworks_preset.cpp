@@ -35,6 +35,8 @@ constexpr std::array kParameters = {
     parameter<&P::spark_lifetime, positive_range>("spark_lifetime", "seconds a spark lives"),
     parameter<&P::spark_size, non_negative_range>("spark_size", "a spark's diameter, m"),
     parameter<&P::spark_stretch, &JsonNode::non_negative_real>("spark_stretch", "sparks drawn as streaks over the path of this many s; 0 round"),
+    parameter<&P::rocket_trail, trail_look>("rocket_trail", "a ribbon behind each rocket: {\"length\": points, \"width\": m, \"fade\": exponent}"),
+    parameter<&P::spark_trail, trail_look>("spark_trail", "a ribbon behind each spark: {\"length\": points, \"width\": m, \"fade\": exponent}"),
     parameter<&P::spark_drag, &JsonNode::non_negative_real>("spark_drag", "k of a spark's drag f = -k v"),
     parameter<&P::spark_colours, palette>("spark_colours", "palette a shell's colour is picked from, [[r, g, b], ...]"),
     parameter<&P::spark_alpha_over_life, unit_life_curve>("spark_alpha_over_life", "a spark's opacity curve [[age, a], ...]"),
@@ -89,6 +91,8 @@ std::vector<LayerBlueprint> fireworks_layers(const FireworksParameters& p, const
   spark_layer.model = falling(p, p.spark_drag, context);
   spark_layer.model.look.alpha = p.spark_alpha_over_life;
   spark_layer.stretch = p.spark_stretch;
+  spark_layer.trail = p.spark_trail;
+  rocket_layer.trail = p.rocket_trail;
 
   rocket_layer.emitter = std::move(rockets);
   rocket_layer.death_burst = std::move(shell);

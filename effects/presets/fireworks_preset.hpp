@@ -13,6 +13,7 @@
 //   spark_colours [[1, 0.25, 0.2], [0.3, 1, 0.35], [0.35, 0.5, 1], [1, 0.85, 0.3],
 //                  [0.9, 0.4, 1], [1, 1, 1]] (one per shell),
 //   spark_alpha_over_life [[0, 1], [0.6, 0.8], [1, 0]], spark_stretch 0 s (round sparks),
+//   rocket_trail and spark_trail {"length": 0} (none),
 //   gravity [0, -9.81, 0], max_particles 50000 (per layer), blend additive.
 // Rockets and sparks have unit mass; drag is f = -k v.
 #include <cstdint>
@@ -20,11 +21,13 @@
 #include <vector>
 
 #include <plume/blend_mode.hpp>
+#include <plume/trail_look.hpp>
 
 #include "core/vec3.hpp"
 #include "effects/presets/layer_blueprint.hpp"
 #include "effects/presets/preset_parameter.hpp"
 #include "effects/scene/parameter_values.hpp"
+#include "effects/scene/trail_values.hpp"
 
 namespace plume {
 
@@ -46,6 +49,8 @@ struct FireworksParameters {
   FloatRange spark_lifetime{1.2f, 2.0f};
   FloatRange spark_size{0.05f, 0.08f};
   float spark_stretch = 0.0f;
+  TrailLook rocket_trail;
+  TrailLook spark_trail;
   float spark_drag = 1.2f;
   std::vector<Vec3f> spark_colours = {{1.0f, 0.25f, 0.2f}, {0.3f, 1.0f, 0.35f}, {0.35f, 0.5f, 1.0f},
                                       {1.0f, 0.85f, 0.3f}, {0.9f, 0.4f, 1.0f},  {1.0f, 1.0f, 1.0f}};

@@ -8,6 +8,8 @@
 #include <span>
 #include <string>
 
+#include <plume/trail_look.hpp>
+
 #include "core/colliders/collider.hpp"
 #include "core/forces/force_field.hpp"
 #include "core/particle_pool.hpp"
@@ -26,6 +28,7 @@ struct LayerBlueprint {
   std::optional<DeathBurst> death_burst;  // each death bursts into layer burst_target
   std::size_t burst_target = 0;
   float stretch = 0.0f;  // s: the renderer draws streaks over this long a path; 0 round sprites
+  TrailLook trail;      // the ribbon the renderer draws behind each particle
 };
 
 // What a preset needs from the scene to lay out its layers.

@@ -9,10 +9,13 @@ add_library(plume_render STATIC
   gl_context.cpp
   gl_program.cpp
   hdr_frame.cpp
+  motion_blur.cpp
   png_file.cpp
   program_on_path.cpp
   renderer.cpp
   spring_surface.cpp
+  trail_history.cpp
+  trail_ribbons.cpp
   video_encoder.cpp
   view_transform.cpp)
 add_library(Plume::render ALIAS plume_render)

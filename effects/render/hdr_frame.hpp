@@ -33,6 +33,9 @@ class HdrFrame {
   void bind() const;
   // Bloom and tone map into the context's framebuffer, which is left bound.
   void resolve(float exposure, const BloomLook& bloom);
+  // The target's framebuffer and colour texture, for passes over it (motion_blur.hpp).
+  [[nodiscard]] unsigned framebuffer() const noexcept { return target_; }
+  [[nodiscard]] unsigned colour_texture() const noexcept { return colour_; }
 
  private:
   struct Passes;

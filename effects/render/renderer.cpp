@@ -163,14 +163,26 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(1, &ground_vao_);
 }
 
-const Image& Renderer::render(const RenderScene& scene) {
+const Image& Renderer::render(const RenderScene& scene) { return *render_sample(scene, 0, 1); }
+
+void Renderer::observe(const RenderScene& scene) {
+  trail_history_.match(scene.layers);
+  trail_history_.commit(scene.layers);
+}
+
+const Image* Renderer::render_sample(const RenderScene& scene, int sample, int samples) {
   const ViewTransform view = view_transform(scene.camera, width(), height());
   find_surfaces(scene);
   const RenderScene sprites{scene.camera, sprite_layers_, scene.grounds};
   sort_alpha(sprites, view);
   upload(sprites);
 
-  if (hdr_) hdr_->bind();
+  if (hdr_) {
+    hdr_->bind();
+  } else if (motion_blur_) {  // the last sample left the accumulator bound
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width(), height());
+  }
   glClearColor(style_.background[0], style_.background[1], style_.background[2], 1.0f);
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -180,10 +192,36 @@ const Image& Renderer::render(const RenderScene& scene) {
   draw_grounds(scene, view);
   const bool surfaces_drawn = draw_surfaces(scene, view);
   const bool depth_written = draw_springs(scene, view) || surfaces_drawn || !scene.grounds.empty();
+  draw_trails(scene, view, depth_written);
   draw_sprites(scene, view, depth_written);
+  if (samples > 1) {
+    if (!motion_blur_) motion_blur_ = std::make_unique<MotionBlur>(width(), height());
+    const float weight = 1.0f / static_cast<float>(samples);
+    if (hdr_) {
+      motion_blur_->add(hdr_->colour_texture(), weight, sample == 0);
+    } else {
+      motion_blur_->add_framebuffer(weight, sample == 0);
+    }
+    if (sample + 1 < samples) return nullptr;
+    motion_blur_->write(hdr_ ? hdr_->framebuffer() : 0);
+  }
   if (hdr_) hdr_->resolve(style_.exposure, style_.bloom);
   read_back();
-  return image_;
+  trail_history_.commit(scene.layers);
+  return &image_;
+}
+
+void Renderer::draw_trails(const RenderScene& scene, const ViewTransform& view, bool depth_written) {
+  trail_history_.match(scene.layers);
+  if (!trail_history_.any(scene.layers)) return;
+  if (!trail_ribbons_) trail_ribbons_ = std::make_unique<TrailRibbons>();
+  glDepthMask(GL_FALSE);
+  if (depth_written) {
+    glEnable(GL_DEPTH_TEST);
+  } else {
+    glDisable(GL_DEPTH_TEST);
+  }
+  trail_ribbons_->draw(scene.layers, trail_history_, view, style_.default_colour, style_.min_pixels);
 }
 
 void Renderer::find_surfaces(const RenderScene& scene) {

@@ -9,7 +9,9 @@
 // order does not matter; at final quality, bloom and the tone map bring the float target
 // into the 8-bit framebuffer. Sprites test depth but do not write it, so the
 // ground and cloth hide what is behind them while sprites never hide one another; big
-// sprites fade where they meet a ground plane (soft particles, shaders.hpp).
+// sprites fade where they meet a ground plane (soft particles, shaders.hpp). Trailed
+// layers' ribbons (trail_ribbons.hpp) go just before the sprites; a frame drawn as several
+// samples is their mean (motion_blur.hpp).
 //
 // Pools upload column by column into GL buffers, one per attribute; the three streak
 // columns (stretch x velocity, for sprites drawn along their motion) only where a layer
@@ -23,6 +25,7 @@
 // scratch grow to the largest frame seen and are then reused.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -31,8 +34,11 @@
 #include "effects/render/gl_program.hpp"
 #include "effects/render/hdr_frame.hpp"
 #include "effects/render/image.hpp"
+#include "effects/render/motion_blur.hpp"
 #include "effects/render/render_quality.hpp"
 #include "effects/render/render_scene.hpp"
+#include "effects/render/trail_history.hpp"
+#include "effects/render/trail_ribbons.hpp"
 #include "effects/render/view_transform.hpp"
 
 namespace plume {
@@ -69,7 +75,16 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Draws the scene and reads it back; the image stays valid until the next render().
+  // Each drawn or observed frame also takes its trailed layers' positions as their trails'
+  // newest points.
   const Image& render(const RenderScene& scene);
+  // Sample `sample` of `samples` of a motion-blurred frame (samples > 1), drawn at its own
+  // instant in the frame; after the last, the frame is their mean, read back and returned.
+  // Returns null before the last.
+  const Image* render_sample(const RenderScene& scene, int sample, int samples);
+  // A frame simulated but not drawn (before a --frame-range): only its trails' points, so
+  // the frames drawn after it have the trails of a render that drew it.
+  void observe(const RenderScene& scene);
 
   [[nodiscard]] int width() const noexcept { return context_.width(); }
   [[nodiscard]] int height() const noexcept { return context_.height(); }
@@ -87,6 +102,7 @@ class Renderer {
   bool draw_surfaces(const RenderScene& scene, const ViewTransform& view);
   bool draw_springs(const RenderScene& scene, const ViewTransform& view);
   void draw_sprites(const RenderScene& scene, const ViewTransform& view, bool depth_written);
+  void draw_trails(const RenderScene& scene, const ViewTransform& view, bool depth_written);
   void read_back();
 
   GlContext context_;
@@ -125,6 +141,9 @@ class Renderer {
   std::vector<Surface> surfaces_found_;
   std::vector<const Surface*> layer_surfaces_;  // this frame, per layer: null if drawn as sprites
   std::vector<ParticleView> sprite_layers_;     // this frame's layers without a surface
+  TrailHistory trail_history_;
+  std::unique_ptr<TrailRibbons> trail_ribbons_;  // made for the first trailed layer
+  std::unique_ptr<MotionBlur> motion_blur_;      // made for the first blurred frame
   Image image_;
 };
 

@@ -470,6 +470,7 @@ void WorldImpl::update_views() {
       view.effect_name = effect.name();
       view.layer_name = layer.blueprint.name;
       view.stretch = layer.blueprint.stretch;
+      view.trail = layer.blueprint.trail;
       if (l < slots_[s].spring_ends.size()) view.springs = slots_[s].spring_ends[l];
       views_.push_back(view);
     }

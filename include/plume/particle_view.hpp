@@ -9,6 +9,7 @@
 
 #include <plume/blend_mode.hpp>
 #include <plume/effect_handle.hpp>
+#include <plume/trail_look.hpp>
 
 namespace plume {
 
@@ -32,6 +33,8 @@ struct ParticleView {
   // How the renderer stretches the layer's sprites along their velocity: each is drawn as
   // a streak over the path it covers in this many seconds (0: round sprites).
   float stretch = 0.0f;
+  // The ribbon the renderer draws behind each particle (length 0: none).
+  TrailLook trail;
 };
 
 }  // namespace plume

@@ -69,7 +69,9 @@ plume_test_binary(plume_effects_tests
   render/soft_particle_test.cpp
   render/spring_surface_test.cpp
   render/stretched_sprite_test.cpp
-  render/surface_shading_test.cpp)
+  render/surface_shading_test.cpp
+  render/trail_ribbon_test.cpp
+  render/motion_blur_test.cpp)
 target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals plume::checkpoint Plume::render OpenVDB::openvdb)
 # allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
 target_link_options(plume_effects_tests PRIVATE "LINKER:--wrap=malloc")

@@ -85,6 +85,43 @@ TEST_F(FrameRangeCli, ASimulationsCheckpointAtTheEndOfAFrameStartsARange) {
   EXPECT_FALSE(fs::exists(work("refused/frame_0007.png")));
 }
 
+// Trails sample every frame, drawn or not, so a range's first frames have the whole
+// clip's trails; a motion-blurred clip simulates the frames before a range as it does the
+// rest, and --motion-blur 1 is no blur at all.
+TEST_F(FrameRangeCli, TrailsAndMotionBlurDrawTheWholeClipsFramesInARange) {
+  write("trails.json", R"({
+  "fps": 30, "duration": 0.5, "seed": 3,
+  "camera": {"eye": [0, 1, 4], "target": [0, 0.8, 0], "fov": 50},
+  "effects": [{"type": "fire", "name": "campfire", "position": [0, 0.1, 0],
+               "trail": {"length": 6, "width": 0.05, "fade": 1}}]
+})");
+  const auto render_trails = [&](const std::string& folder, const std::string& args) {
+    return plume("render " + q("trails.json") + " --size 64x64 --threads 2 --out " + q(folder) + " " + args);
+  };
+  ASSERT_EQ(render_trails("whole", "").status, 0);
+  ASSERT_EQ(render_trails("middle", "--frame-range 6-10").status, 0);
+  ASSERT_EQ(files_in("middle").size(), 5u);
+  expect_frames_of_the_whole_clip("middle");
+  ASSERT_EQ(render("plain", "").status, 0);
+  EXPECT_NE(read_file(work("plain/frame_0008.png")), read_file(work("whole/frame_0008.png")));
+
+  ASSERT_EQ(render("once", "--motion-blur 1").status, 0);
+  for (const std::string& name : files_in("plain")) {
+    EXPECT_EQ(read_file(work("once/" + name)), read_file(work("plain/" + name))) << name;
+  }
+  fs::remove_all(work("whole"));
+  const ProgramRun blurred = render_trails("whole", "--motion-blur 3");
+  ASSERT_EQ(blurred.status, 0) << blurred.err;
+  EXPECT_NE(blurred.out.find("blur       3 samples a frame, averaged"), std::string::npos) << blurred.out;
+  ASSERT_EQ(render_trails("blurred", "--motion-blur 3 --frame-range 9-12").status, 0);
+  ASSERT_EQ(files_in("blurred").size(), 4u);
+  expect_frames_of_the_whole_clip("blurred");
+
+  const ProgramRun refused = render("out", "--motion-blur 0");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_EQ(refused.err, "plume: --motion-blur: expected a whole number of samples from 1 to 64, got \"0\"\n");
+}
+
 TEST_F(FrameRangeCli, BadRangesAreRefused) {
   const auto refused = [&](const std::string& args, const std::string& message) {
     const ProgramRun run = render("out", args);

@@ -61,6 +61,17 @@ TEST(EffectsSceneErrors, WrongTypes) {
   EXPECT_EQ(error_of("[]"), "rain.json: expected an object, got an array");
 }
 
+TEST(EffectsSceneErrors, TrailsNeedALengthOf2To64PointsAndAPositiveWidth) {
+  EXPECT_EQ(error_of(R"({"effects": [{"type": "fire", "trail": {"length": 1}}]})"),
+            "rain.json: /effects/0/trail/length: expected 0 (no trail) or 2 to 64 points, got 1");
+  EXPECT_EQ(error_of(R"({"effects": [{"type": "fireworks", "spark_trail": {"length": 65}}]})"),
+            "rain.json: /effects/0/spark_trail/length: expected 0 (no trail) or 2 to 64 points, got 65");
+  EXPECT_EQ(error_of(R"({"effects": [{"type": "smoke", "trail": {"length": 4, "width": 0}}]})"),
+            "rain.json: /effects/0/trail/width: expected a positive number, got 0");
+  EXPECT_EQ(error_of(R"({"effects": [{"type": "snow", "trail": {"width": 0.1}}]})"),
+            "rain.json: /effects/0/trail: missing key \"length\"");
+}
+
 TEST(EffectsSceneErrors, OutOfRangeValues) {
   EXPECT_EQ(effect_error(R"("generate": {"count": -5})"),
             "rain.json: /effects/1/generate/count: expected a positive integer, got -5");
