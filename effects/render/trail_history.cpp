@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/parallel.hpp"
+#include "effects/scene/trail_values.hpp"
 
 namespace plume {
 namespace {
@@ -39,7 +40,7 @@ void TrailHistory::match(std::span<const ParticleView> layers) {
       found->frames = 0;
     }
     Layer& h = *found;
-    const std::uint32_t ring = view.trail.length - 1;
+    const std::uint32_t ring = trail_points(view.trail) - 1;
     if (h.ring != ring) {  // a new length starts the trail over
       h.ring = ring;
       h.rows = 0;

@@ -9,6 +9,7 @@
 
 #include "core/parallel.hpp"
 #include "effects/render/trail_shaders.hpp"
+#include "effects/scene/trail_values.hpp"
 
 namespace plume {
 namespace {
@@ -19,7 +20,7 @@ constexpr std::size_t kFloats = 8;
 // Particles per task: each writes 2 L + 2 vertices, some 150 floats for L = 8.
 constexpr std::size_t kRibbonGrain = 1024;
 
-std::size_t stride_of(const ParticleView& layer) { return 2 * std::size_t{layer.trail.length} + 2; }
+std::size_t stride_of(const ParticleView& layer) { return 2 * std::size_t{trail_points(layer.trail)} + 2; }
 
 float value_or(std::span<const float> column, std::size_t i, float fallback) {
   return column.empty() ? fallback : column[i];
@@ -49,13 +50,13 @@ std::size_t TrailRibbons::build(const ParticleView& layer, const TrailHistory::L
                                 const std::array<float, 4>& fallback, float min_pixels, std::size_t first) {
   const std::size_t n = layer.count;
   const std::size_t stride = stride_of(layer);
-  const std::size_t points = layer.trail.length;
+  const std::size_t points = trail_points(layer.trail);
   const float width = layer.trail.width, fade = layer.trail.fade;
   const Vec3f eye = view.eye, forward = view.forward;
   const float pixels_per_metre = view.pixels_per_metre;
   float* out = vertices_.data() + first * kFloats;
   parallel_blocks(n, kRibbonGrain, [&](std::size_t begin, std::size_t end) {
-    std::array<Vec3f, 64> p;  // kMaxTrailLength
+    std::array<Vec3f, kMaxTrailLength> p;
     for (std::size_t k = begin; k != end; ++k) {
       const std::size_t i = h.order[k];
       const std::size_t row = h.row_of[k];

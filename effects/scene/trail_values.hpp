@@ -15,6 +15,11 @@ namespace plume {
 // vertices a frame and three floats of history.
 inline constexpr std::uint32_t kMaxTrailLength = 64;
 
+// The points a trail is drawn with: a host's longer one is cut to kMaxTrailLength.
+constexpr std::uint32_t trail_points(const TrailLook& trail) noexcept {
+  return trail.length < kMaxTrailLength ? trail.length : kMaxTrailLength;
+}
+
 TrailLook trail_look(const JsonNode& node);  // length 0 (none) or 2 to kMaxTrailLength
 nlohmann::ordered_json to_json_value(const TrailLook& trail);
 
