@@ -22,7 +22,7 @@ CachedFrames::CachedFrames(const World& world, fs::path folder, std::uint64_t fi
     for (const EffectLayer& layer : effect.layers()) {
       LayerStyle& layer_style = style.layers.emplace_back(LayerStyle{
           layer.blueprint.name, effect.blend(), layer.blueprint.stretch, layer.blueprint.sprite,
-          layer.blueprint.lit, layer.blueprint.pool.groups, {}});
+          layer.blueprint.lit, layer.blueprint.trail, layer.blueprint.pool.groups, {}});
       // A fixed set's springs, known from the start, as the World hands them out.
       if (!layer.system) continue;
       for (const DampedSpring& spring : layer.system->model().springs.springs()) {
@@ -48,6 +48,16 @@ CachedFrames::CachedFrames(const World& world, fs::path folder, std::uint64_t fi
 
 fs::path CachedFrames::file(const std::string& effect, std::uint64_t frame) const {
   return folder_ / cache_file_name(effect, frame, CacheFormat::ply);
+}
+
+std::uint64_t CachedFrames::longest_trail() const noexcept {
+  std::uint64_t frames = 0;
+  for (const EffectStyle& effect : effects_) {
+    for (const LayerStyle& layer : effect.layers) {
+      if (layer.trail.length > 1) frames = std::max<std::uint64_t>(frames, layer.trail.length - 1);
+    }
+  }
+  return frames;
 }
 
 std::span<const ParticleView> CachedFrames::at_step(std::uint64_t step) {
@@ -132,6 +142,7 @@ std::span<const ParticleView> CachedFrames::at_step(std::uint64_t step) {
       view.stretch = style.stretch;
       view.sprite = style.sprite;
       view.lit = style.lit;
+      view.trail = style.trail;
       views_.push_back(view);
     }
   }

@@ -4,7 +4,7 @@
 // from the files (position, velocity, colour, alpha, size, age, id, and each particle's
 // place in its pool); what the scene decides comes from a World built from the scene and
 // never stepped: the effects and their layers in the World's order, each layer's blend
-// mode, streak length, sprite texture, whether the light shades it, and columns (a layer
+// mode, streak length, sprite texture, whether the light shades it, trail, and columns (a layer
 // without colour or size columns is drawn in the renderer's defaults, whatever the file
 // holds for them), the springs of cloth and jello, the camera and the ground. The views handed out are those the World would have handed
 // out at that step, so each frame draws to the same bytes.
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include <plume/sprite_shape.hpp>
+#include <plume/trail_look.hpp>
 #include <plume/world.hpp>
 
 #include "core/particle_pool.hpp"
@@ -38,6 +39,9 @@ class CachedFrames {
   // The file holding `effect` at the cached frame `frame`.
   [[nodiscard]] std::filesystem::path file(const std::string& effect, std::uint64_t frame) const;
 
+  // How many frames back the longest trail of any layer reaches (0: no trails).
+  [[nodiscard]] std::uint64_t longest_trail() const noexcept;
+
   // The layers as the World showed them after `step` steps (a multiple of steps_apart()),
   // valid until the next call. Throws CacheError.
   std::span<const ParticleView> at_step(std::uint64_t step);
@@ -50,6 +54,7 @@ class CachedFrames {
     float stretch = 0.0f;
     SpriteShape sprite = SpriteShape::round;
     bool lit = false;
+    TrailLook trail{};
     ColumnGroup groups{};
     std::vector<std::uint32_t> springs;
   };

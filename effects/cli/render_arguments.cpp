@@ -43,6 +43,15 @@ RenderQuality quality_value(std::string_view option, std::string_view text) {
   throw UsageError(std::string(option) + ": expected draft or final, got " + quoted(text));
 }
 
+int motion_blur_value(std::string_view option, std::string_view text) {
+  const auto value = to_unsigned(text);
+  if (!value || *value == 0 || *value > kMaxMotionBlurSamples) {
+    throw UsageError(std::string(option) + ": expected a whole number of samples from 1 to " +
+                     std::to_string(kMaxMotionBlurSamples) + ", got " + quoted(text));
+  }
+  return static_cast<int>(*value);
+}
+
 using Option = OptionSpec<RenderOptions>;
 
 constexpr std::array<Option, 16> kOptions = {{
@@ -73,6 +82,8 @@ constexpr std::array<Option, 16> kOptions = {{
      [](RenderOptions& o, std::string_view n, std::string_view v) { o.from_cache = file_value(n, v); }},
     {"--quality", true,
      [](RenderOptions& o, std::string_view n, std::string_view v) { o.quality = quality_value(n, v); }},
+    {"--motion-blur", true,
+     [](RenderOptions& o, std::string_view n, std::string_view v) { o.motion_blur = motion_blur_value(n, v); }},
 }};
 
 }  // namespace
@@ -90,6 +101,9 @@ std::optional<RenderOptions> parse_render_arguments(std::span<const std::string_
   }
   if (options.from_cache && (options.resume || options.checkpoint)) {
     throw UsageError("--from-cache simulates nothing: it takes no --resume or --checkpoint");
+  }
+  if (options.from_cache && options.motion_blur > 1) {
+    throw UsageError("--motion-blur samples the simulation within each frame; a cache holds whole frames only");
   }
   return options;
 }

@@ -148,11 +148,31 @@ std::vector<std::uint64_t> frame_end_steps(std::uint64_t last, double frame_dt, 
 
 // A cache holds the frames the render needs when each ends on a cached step, and each
 // effect's file of it is there; checked before any work.
-void check_cache_covers(const CachedFrames& cache, const World& world, const FrameRange& range,
+// The frames a render from a cache reads without drawing them: those whose positions are
+// still in the trails of a frame it draws, the longest trail's reach before it.
+struct TrailLead {
+  FrameRange range;
+  std::uint64_t frames = 0;  // how far back the longest trail reaches, in frames
+
+  [[nodiscard]] std::uint64_t first_read() const { return range.first > frames ? range.first - frames : 0; }
+  [[nodiscard]] bool feeds_trails(std::uint64_t i) const {
+    if (frames == 0 || i >= range.last) return false;
+    const std::uint64_t next =
+        i < range.first ? range.first : range.first + ((i - range.first) / range.every + 1) * range.every;
+    return next <= range.last && next - i <= frames;
+  }
+  [[nodiscard]] bool reads(std::uint64_t i) const { return range.contains(i) || feeds_trails(i); }
+};
+
+void check_cache_covers(const CachedFrames& cache, const World& world, const TrailLead& lead,
                         const std::vector<std::uint64_t>& ends, const std::string& folder, double fps) {
-  std::uint64_t spacing = 0;  // the steps apart every frame of the range is
-  for (std::uint64_t i = range.first; i <= range.last; i += range.every) spacing = std::gcd(spacing, ends[i]);
-  for (std::uint64_t i = range.first; i <= range.last; i += range.every) {
+  const FrameRange& range = lead.range;
+  std::uint64_t spacing = 0;  // the steps apart every frame read is
+  for (std::uint64_t i = lead.first_read(); i <= range.last; ++i) {
+    if (lead.reads(i)) spacing = std::gcd(spacing, ends[i]);
+  }
+  for (std::uint64_t i = lead.first_read(); i <= range.last; ++i) {
+    if (!lead.reads(i)) continue;
     if (ends[i] % cache.steps_apart() != 0) {
       char times[160];
       std::snprintf(times, sizeof times, "a frame every %llu steps (%.6g s), but frames at %.6g fps end on step %llu",
@@ -173,6 +193,12 @@ void check_cache_covers(const CachedFrames& cache, const World& world, const Fra
   }
 }
 
+void count_particles(const RenderScene& scene, Totals& totals) {
+  totals.last_particles = 0;
+  for (const ParticleView& layer : scene.layers) totals.last_particles += layer.count;
+  totals.peak_particles = std::max(totals.peak_particles, totals.last_particles);
+}
+
 void print_summary(std::FILE* out, const RenderOptions& options, const FrameNames& names, const FrameRange& range,
                    double fps, const Totals& totals, double wall, int threads) {
   const std::uint64_t frames = frames_in(range);
@@ -184,6 +210,9 @@ void print_summary(std::FILE* out, const RenderOptions& options, const FrameName
   std::fprintf(out, "quality    %s\n", options.quality == RenderQuality::final
                                            ? "final (float target, bloom, filmic tone map)"
                                            : "draft (8-bit, no bloom)");
+  if (options.motion_blur > 1) {
+    std::fprintf(out, "blur       %d samples a frame, averaged\n", options.motion_blur);
+  }
   std::fprintf(out, "particles  %zu in the last frame, %zu at most\n", totals.last_particles, totals.peak_particles);
   if (options.from_cache) {
     std::fprintf(out, "cache      %s: %.2f ms per frame read, nothing simulated\n", options.from_cache->c_str(),
@@ -276,11 +305,13 @@ void render(const RenderOptions& options, std::FILE* out) {
   // From a cache, nothing is simulated: each frame's particles are read at the step it ends on.
   std::optional<CachedFrames> cache;
   std::vector<std::uint64_t> frame_ends;
+  TrailLead cache_lead{.range = range};
   if (options.from_cache) {
     cache.emplace(world, *options.from_cache, state_fingerprint);
     frame_ends = frame_end_steps(range.last, frame_dt, world.dt(), steps_per_frame);
-    check_cache_covers(*cache, world, range, frame_ends, *options.from_cache, fps);
-    first_frame = range.first;
+    cache_lead.frames = cache->longest_trail();
+    check_cache_covers(*cache, world, cache_lead, frame_ends, *options.from_cache, fps);
+    first_frame = cache_lead.first_read();
   }
 
   // Declared after the staging folder, so its jobs end before the folder is cleaned up.
@@ -292,6 +323,9 @@ void render(const RenderOptions& options, std::FILE* out) {
   const auto start = Clock::now();
   std::size_t faults_seen = 0;
   std::uint64_t drawn = 0;
+  // With motion blur a frame is simulated in N parts, drawn after each; frames outside the
+  // range are simulated the same way, so the frames drawn see the same simulation.
+  const int samples = options.motion_blur;
   for (std::uint64_t i = first_frame; i <= range.last; ++i) {
     // Asked to stop with a checkpoint to write: the frames drawn so far appear, the
     // checkpoint holds the state at their end, and the range goes on from frame i (status 4).
@@ -308,28 +342,46 @@ void render(const RenderOptions& options, std::FILE* out) {
                              (range.every > 1 ? "x" + std::to_string(range.every) : "") + ")");
     }
     stop_if_requested();
-    auto t = Clock::now();
-    RenderScene frame_scene = render_scene_of(world);
-    if (cache) {
-      if (!range.contains(i)) continue;
-      frame_scene.layers = cache->at_step(frame_ends[i]);
-    } else {
-      world.advance(frame_dt);
-      stop_on_fault(world, faults_seen);
-      frame_scene = render_scene_of(world);
-    }
-    totals.simulate += seconds_since(t);
-    if (!range.contains(i)) continue;
-    totals.last_particles = 0;
-    for (const ParticleView& layer : frame_scene.layers) totals.last_particles += layer.count;
-    totals.peak_particles = std::max(totals.peak_particles, totals.last_particles);
-
-    t = Clock::now();
+    const bool drawn_frame = range.contains(i);
     const Image* image = nullptr;
-    arena.execute([&] { image = &renderer.render(frame_scene); });
-    totals.draw += seconds_since(t);
+    if (cache) {
+      // From a cache: a frame is read when it is drawn, or when its positions are still in
+      // the trails of a frame drawn after it.
+      if (!drawn_frame && !cache_lead.feeds_trails(i)) continue;
+      auto t = Clock::now();
+      RenderScene frame_scene = render_scene_of(world);
+      frame_scene.layers = cache->at_step(frame_ends[i]);
+      totals.simulate += seconds_since(t);
+      if (!drawn_frame) {
+        arena.execute([&] { renderer.observe(frame_scene); });
+        continue;
+      }
+      count_particles(frame_scene, totals);
+      t = Clock::now();
+      arena.execute([&] { image = &renderer.render(frame_scene); });
+      totals.draw += seconds_since(t);
+    } else {
+      for (int sample = 0; sample < samples; ++sample) {
+        auto t = Clock::now();
+        world.advance(frame_dt / samples);
+        stop_on_fault(world, faults_seen);
+        totals.simulate += seconds_since(t);
+        if (!drawn_frame) continue;
+        const RenderScene frame_scene = render_scene_of(world);
+        if (sample + 1 == samples) count_particles(frame_scene, totals);
+        t = Clock::now();
+        arena.execute([&] { image = renderer.render_sample(frame_scene, sample, samples); });
+        totals.draw += seconds_since(t);
+      }
+      // A frame not drawn still gives its trails their newest points.
+      if (!drawn_frame) {
+        arena.execute([&] { renderer.observe(render_scene_of(world)); });
+        continue;
+      }
+    }
 
-    t = Clock::now();
+    auto t = Clock::now();
+
     if (video) video->write(*image);
     if (sheet) sheet->add(i, *image);
     pipeline.submit(*image, [staged = staging.staged(names.file_name(i)), name = names(i)](const Image& frame) {

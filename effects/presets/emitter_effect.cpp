@@ -48,6 +48,7 @@ constexpr std::array kParameters = {
     parameter<&P::stretch, &JsonNode::non_negative_real>("stretch", "sprites drawn as streaks along the velocity over the path of this many s; 0 round"),
     parameter<&P::sprite, sprite_shape>("sprite", "sprite texture: round, puff (noisy smoke) or flame (a flickering flipbook)"),
     parameter<&P::lit, &JsonNode::boolean>("lit", "alpha sprites shaded by the scene's light, with self-shadowing (final quality)"),
+    parameter<&P::trail, trail_look>("trail", "a ribbon behind each particle: {\"length\": points, \"width\": m, \"fade\": exponent}"),
 };
 
 }  // namespace
@@ -97,6 +98,7 @@ LayerBlueprint emitter_effect_layer(std::string_view preset, const EmitterEffect
   layer.stretch = p.stretch;
   layer.sprite = p.sprite;
   layer.lit = p.lit;
+  layer.trail = p.trail;
   return layer;
 }
 

@@ -19,12 +19,14 @@
 #include <vector>
 
 #include <plume/blend_mode.hpp>
+#include <plume/trail_look.hpp>
 
 #include "core/vec3.hpp"
 #include "effects/presets/layer_blueprint.hpp"
 #include "effects/presets/on_collision.hpp"
 #include "effects/presets/preset_parameter.hpp"
 #include "effects/scene/parameter_values.hpp"
+#include "effects/scene/trail_values.hpp"
 #include "emitters/burst.hpp"
 #include "emitters/float_range.hpp"
 #include "emitters/spawn_shape.hpp"
@@ -72,6 +74,7 @@ struct EmitterEffectParameters {
   float stretch = 0.0f;
   SpriteShape sprite = SpriteShape::round;
   bool lit = false;
+  TrailLook trail;
 };
 
 // The parameters every one-emitter preset takes, in the order `plume effects` lists them.

@@ -9,6 +9,7 @@
 #include <string>
 
 #include <plume/sprite_shape.hpp>
+#include <plume/trail_look.hpp>
 
 #include "core/colliders/collider.hpp"
 #include "core/forces/force_field.hpp"
@@ -37,6 +38,7 @@ struct LayerBlueprint {
   float stretch = 0.0f;  // s: the renderer draws streaks over this long a path; 0 round sprites
   SpriteShape sprite = SpriteShape::round;  // the sprites' texture
   bool lit = false;                         // shaded by the scene's light, with shadows
+  TrailLook trail;      // the ribbon the renderer draws behind each particle
 };
 
 // What a preset needs from the scene to lay out its layers.

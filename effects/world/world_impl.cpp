@@ -492,6 +492,7 @@ void WorldImpl::update_views() {
       view.stretch = layer.blueprint.stretch;
       view.sprite = layer.blueprint.sprite;
       view.lit = layer.blueprint.lit;
+      view.trail = layer.blueprint.trail;
       if (l < slots_[s].spring_ends.size()) view.springs = slots_[s].spring_ends[l];
       views_.push_back(view);
     }

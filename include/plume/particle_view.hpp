@@ -10,6 +10,7 @@
 #include <plume/blend_mode.hpp>
 #include <plume/effect_handle.hpp>
 #include <plume/sprite_shape.hpp>
+#include <plume/trail_look.hpp>
 
 namespace plume {
 
@@ -37,6 +38,8 @@ struct ParticleView {
   // with shadows they cast on one another (alpha layers; plume/light.hpp).
   SpriteShape sprite = SpriteShape::round;
   bool lit = false;
+  // The ribbon the renderer draws behind each particle (length 0: none).
+  TrailLook trail;
 };
 
 }  // namespace plume
