@@ -54,7 +54,7 @@ int motion_blur_value(std::string_view option, std::string_view text) {
 
 using Option = OptionSpec<RenderOptions>;
 
-constexpr std::array<Option, 16> kOptions = {{
+constexpr std::array<Option, 17> kOptions = {{
     {"--out", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.out = file_value(n, v); }},
     {"--frames", true, [](RenderOptions& o, std::string_view n, std::string_view v) { o.frames = frames_value(n, v); }},
     {"--duration", true,

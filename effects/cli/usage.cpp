@@ -59,8 +59,7 @@ std::string usage_text() {
          "       plume render [SCENE] [--out DIR] [--frames N | --duration S] [--fps F] [--size WxH]\n"
          "                    [--video FILE.mp4] [--contact-sheet FILE.png] [--threads T] [--seed S]\n"
          "                    [--force] [--springs] [--quality draft|final] [--frame-range A-B[xS]]\n"
-         "                    [--resume FILE] [--checkpoint FILE] [--from-cache DIR] [--motion-blur N]
-"
+         "                    [--resume FILE] [--checkpoint FILE] [--from-cache DIR] [--motion-blur N]\n"
          "       plume help | --help\n"
          "       plume --version\n"
          "\n"
