@@ -48,12 +48,22 @@ constexpr const char* kCloth = R"({
               {"type": "smoke", "name": "puff", "position": [1, 0, 0]}]
 })";
 
+// Fireworks whose rockets and sparks leave trails 3 frames long, and fire with shorter ones.
+constexpr const char* kTrails = R"({
+  "fps": 30, "duration": 0.6, "seed": 5,
+  "camera": {"eye": [0, 1, 4], "target": [0, 0.8, 0], "fov": 50},
+  "effects": [{"type": "fire", "name": "campfire", "position": [0, 0.1, 0], "trail": {"length": 3, "width": 0.05}},
+              {"type": "fireworks", "name": "show", "position": [0, 0, 0],
+               "rocket_trail": {"length": 4, "width": 0.1}, "spark_trail": {"length": 4, "width": 0.05}}]
+})";
+
 class RenderFromCache : public testing_support::PlumeProgram {
  protected:
   void SetUp() override {
     PlumeProgram::SetUp();
     write("emitters.json", kEmitters);
     write("cloth.json", kCloth);
+    write("trails.json", kTrails);
   }
   ProgramRun render(const std::string& scene, const std::string& folder, const std::string& args) const {
     return plume("render " + q(scene) + " --size 64x48 --threads 2 --out " + q(folder) + " " + args);
@@ -106,6 +116,28 @@ TEST_F(RenderFromCache, ClothFramesFromTheCacheAreTheFullRendersBytes) {
   ASSERT_EQ(range.status, 0) << range.err;
   EXPECT_EQ(files_in("range").size(), 7u);
   expect_frames_of("whole", "range");
+}
+
+// A trail holds positions of frames before the one drawn: those are read from the cache
+// and sampled, so frames drawn from it have the full render's trails, whether the frames
+// between drawn ones are all within a trail's reach (x3) or some are not (x5).
+TEST_F(RenderFromCache, TrailedFramesFromTheCacheAreTheFullRendersBytes) {
+  ASSERT_EQ(render("trails.json", "whole", "").status, 0);
+  ASSERT_EQ(cache("trails.json", "cache").status, 0);
+  for (const std::string range : {"6-15x3", "5-17x5"}) {
+    const std::string folder = "range" + range;
+    const ProgramRun run = render("trails.json", folder, "--from-cache " + q("cache") + " --frame-range " + range);
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(files_in(folder).size(), range == "6-15x3" ? 4u : 3u);
+    expect_frames_of("whole", folder);
+  }
+}
+
+TEST_F(RenderFromCache, MotionBlurNeedsTheSimulation) {
+  ASSERT_EQ(cache("trails.json", "cache").status, 0);
+  const ProgramRun run = render("trails.json", "blurred", "--from-cache " + q("cache") + " --motion-blur 2");
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("--motion-blur"), std::string::npos) << run.err;
 }
 
 TEST_F(RenderFromCache, MissingTruncatedDamagedAndForeignCachesAreRefused) {
