@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/random.hpp"
+#include "emitters/burst_child.hpp"
 #include "emitters/spawn_draw.hpp"
 
 namespace plume {
@@ -55,23 +56,7 @@ std::size_t burst_deaths(const DeathBurst& burst, std::span<const ParticleDeath>
       const Vec3f v = burst.speed.at(draw(SpawnDraw::speed)) *
                           shell_direction(static_cast<std::uint32_t>(j), shell, turn) +
                       inherited;
-      children.column(Attribute::px)[i] = parent.x;
-      children.column(Attribute::py)[i] = parent.y;
-      children.column(Attribute::pz)[i] = parent.z;
-      children.column(Attribute::vx)[i] = v.x();
-      children.column(Attribute::vy)[i] = v.y();
-      children.column(Attribute::vz)[i] = v.z();
-      children.column(Attribute::inverse_mass)[i] = inverse_mass;
-      if (children.has(Attribute::lifetime)) {
-        children.column(Attribute::lifetime)[i] = a.lifetime.at(draw(SpawnDraw::lifetime));
-      }
-      if (children.has(Attribute::red)) {
-        children.column(Attribute::red)[i] = colour.x();
-        children.column(Attribute::green)[i] = colour.y();
-        children.column(Attribute::blue)[i] = colour.z();
-        children.column(Attribute::alpha)[i] = a.alpha;
-      }
-      if (children.has(Attribute::size)) children.column(Attribute::size)[i] = a.size.at(draw(SpawnDraw::size));
+      write_burst_child(children, i, Vec3f(parent.x, parent.y, parent.z), v, inverse_mass, colour, a, draw);
     }
   }
   return spawned;

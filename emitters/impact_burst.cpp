@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/random.hpp"
+#include "emitters/burst_child.hpp"
 #include "emitters/pool_capacity.hpp"
 #include "emitters/spawn_draw.hpp"
 #include "emitters/velocity_cone.hpp"
@@ -27,24 +28,8 @@ std::size_t burst_impacts(const ImpactBurst& burst, std::span<const ContactEvent
       const Vec3f v = burst.speed.at(draw(SpawnDraw::speed)) *
                       direction_in_cone(impact.normal, burst.spread, draw(SpawnDraw::direction_a),
                                         draw(SpawnDraw::direction_b));
-      children.column(Attribute::px)[i] = impact.position.x();
-      children.column(Attribute::py)[i] = impact.position.y();
-      children.column(Attribute::pz)[i] = impact.position.z();
-      children.column(Attribute::vx)[i] = v.x();
-      children.column(Attribute::vy)[i] = v.y();
-      children.column(Attribute::vz)[i] = v.z();
-      children.column(Attribute::inverse_mass)[i] = inverse_mass;
-      if (children.has(Attribute::lifetime)) {
-        children.column(Attribute::lifetime)[i] = a.lifetime.at(draw(SpawnDraw::lifetime));
-      }
-      if (children.has(Attribute::red)) {
-        const Vec3f colour = a.colour_from + draw(SpawnDraw::colour) * (a.colour_to - a.colour_from);
-        children.column(Attribute::red)[i] = colour.x();
-        children.column(Attribute::green)[i] = colour.y();
-        children.column(Attribute::blue)[i] = colour.z();
-        children.column(Attribute::alpha)[i] = a.alpha;
-      }
-      if (children.has(Attribute::size)) children.column(Attribute::size)[i] = a.size.at(draw(SpawnDraw::size));
+      const Vec3f colour = a.colour_from + draw(SpawnDraw::colour) * (a.colour_to - a.colour_from);
+      write_burst_child(children, i, impact.position, v, inverse_mass, colour, a, draw);
     }
   }
   return spawned;

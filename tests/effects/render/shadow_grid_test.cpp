@@ -3,6 +3,7 @@
 // slab's transmittance falls as exp(-sigma n s) within one cell, and the transmittances
 // are bit for bit the same at 1, 2 and 7 threads.
 #include "effects/render/shadow_grid.hpp"
+#include "tests/effects/render/scatter.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
@@ -34,15 +35,7 @@ struct Cloud {
   }
 };
 
-// A number in [-1, 1) from an integer, for scattering particles without a shared stream.
-float scatter(std::uint32_t i) {
-  i ^= i >> 16;
-  i *= 0x7feb352du;
-  i ^= i >> 15;
-  i *= 0x846ca68bu;
-  i ^= i >> 16;
-  return static_cast<float>(i >> 8) / 8388608.0f - 1.0f;
-}
+using testing_support::scatter;
 
 const Vec3f kFromAbove{0.0f, 1.0f, 0.0f};  // towards the light: straight up
 

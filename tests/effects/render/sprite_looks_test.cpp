@@ -16,6 +16,7 @@
 #include "effects/render/sprite_textures.hpp"
 #include "effects/world/pool_view.hpp"
 #include "tests/effects/render/front_camera.hpp"
+#include "tests/effects/render/scatter.hpp"
 
 namespace plume {
 namespace {
@@ -24,15 +25,7 @@ constexpr int kSide = 64;
 
 using testing_support::front_camera;
 
-// A number in [-1, 1) from an integer, for scattering particles without a shared stream.
-float scatter(std::uint32_t i) {
-  i ^= i >> 16;
-  i *= 0x7feb352du;
-  i ^= i >> 15;
-  i *= 0x846ca68bu;
-  i ^= i >> 16;
-  return static_cast<float>(i >> 8) / 8388608.0f - 1.0f;
-}
+using testing_support::scatter;
 
 // A grey puff of `n` opaque sprites within 0.4 m of the origin and, last, two probes 2 m
 // above and below it, all one lit alpha layer.
