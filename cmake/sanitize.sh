@@ -33,10 +33,11 @@ case "${1:-}" in
     # The tests that run pools, springs, sorts and worlds on several threads: determinism
     # over thread counts, the parallel algebra and the World. The end-to-end CLI tests are
     # left out (they spawn the plume program, whose own threads are the same code paths as
-    # the World tests, ten times slower under TSan), and so is the renderer (Mesa's
-    # llvmpipe threads are not instrumented, so TSan cannot see their synchronisation).
+    # the World tests, ten times slower under TSan), and so is every test that draws
+    # (Renderer, LitSmoke: Mesa's llvmpipe threads are not instrumented, so TSan cannot see
+    # their synchronisation; the shadow grid's own thread-count test, ShadowGrid, stays in).
     ctest_selection=(-R 'ThreadCount|Threads|Parallel|Determinism|EffectsWorld\.|WorldAdvance\.|DepthSort\.'
-                     -E 'Cli\.|PlumeCommands\.|Renderer\.')
+                     -E 'Cli\.|PlumeCommands\.|Renderer\.|LitSmoke\.')
     ;;
   *)
     echo "usage: cmake/sanitize.sh address|thread" >&2
