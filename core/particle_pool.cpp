@@ -10,19 +10,6 @@
 namespace plume {
 namespace {
 
-bool wanted(Attribute a, ColumnGroup groups) {
-  switch (a) {
-    case Attribute::age:
-    case Attribute::lifetime: return contains(groups, ColumnGroup::life);
-    case Attribute::red:
-    case Attribute::green:
-    case Attribute::blue:
-    case Attribute::alpha: return contains(groups, ColumnGroup::colour);
-    case Attribute::size: return contains(groups, ColumnGroup::size);
-    default: return true;  // position, velocity, inverse mass
-  }
-}
-
 // The value a freshly spawned particle holds in each column.
 float initial_value(Attribute a) {
   switch (a) {
@@ -39,9 +26,22 @@ float initial_value(Attribute a) {
 
 }  // namespace
 
+bool holds_column(ColumnGroup groups, Attribute a) noexcept {
+  switch (a) {
+    case Attribute::age:
+    case Attribute::lifetime: return contains(groups, ColumnGroup::life);
+    case Attribute::red:
+    case Attribute::green:
+    case Attribute::blue:
+    case Attribute::alpha: return contains(groups, ColumnGroup::colour);
+    case Attribute::size: return contains(groups, ColumnGroup::size);
+    default: return true;  // position, velocity, inverse mass
+  }
+}
+
 ParticlePool::ParticlePool(const PoolDescription& description) : capacity_(description.capacity) {
   for (std::size_t a = 0; a < kAttributeCount; ++a) {
-    if (wanted(static_cast<Attribute>(a), description.groups)) columns_[a].reset(capacity_);
+    if (holds_column(description.groups, static_cast<Attribute>(a))) columns_[a].reset(capacity_);
   }
   serial_.reset(capacity_);
   dying_.reset(capacity_);

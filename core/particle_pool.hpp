@@ -43,6 +43,9 @@ constexpr bool contains(ColumnGroup set, ColumnGroup g) {
   return (static_cast<std::uint32_t>(set) & static_cast<std::uint32_t>(g)) != 0;
 }
 
+// Whether a pool with the optional column groups `groups` has attribute a's column.
+[[nodiscard]] bool holds_column(ColumnGroup groups, Attribute a) noexcept;
+
 struct PoolDescription {
   std::size_t capacity = 0;
   ColumnGroup groups{};  // optional column groups beyond the dynamic core

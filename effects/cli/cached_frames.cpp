@@ -5,6 +5,7 @@
 #include "effects/cache/cache_error.hpp"
 #include "effects/cache/ply_cache.hpp"
 #include "effects/cli/particle_cache_writer.hpp"
+#include "effects/world/pool_view.hpp"
 #include "effects/world/world_access.hpp"
 
 namespace plume::cli {
@@ -20,9 +21,7 @@ CachedFrames::CachedFrames(const World& world, fs::path folder, std::uint64_t fi
     }
     EffectStyle& style = effects_.emplace_back(EffectStyle{effect.name(), {}});
     for (const EffectLayer& layer : effect.layers()) {
-      LayerStyle& layer_style = style.layers.emplace_back(LayerStyle{
-          layer.blueprint.name, effect.blend(), layer.blueprint.stretch, layer.blueprint.sprite,
-          layer.blueprint.lit, layer.blueprint.trail, layer.blueprint.pool.groups, {}});
+      LayerStyle& layer_style = style.layers.emplace_back(LayerStyle{&layer.blueprint, effect.blend(), {}});
       // A fixed set's springs, known from the start, as the World hands them out.
       if (!layer.system) continue;
       for (const DampedSpring& spring : layer.system->model().springs.springs()) {
@@ -54,7 +53,8 @@ std::uint64_t CachedFrames::longest_trail() const noexcept {
   std::uint64_t frames = 0;
   for (const EffectStyle& effect : effects_) {
     for (const LayerStyle& layer : effect.layers) {
-      if (layer.trail.length > 1) frames = std::max<std::uint64_t>(frames, layer.trail.length - 1);
+      const TrailLook& trail = layer.blueprint->trail;
+      if (trail.length > 1) frames = std::max<std::uint64_t>(frames, trail.length - 1);
     }
   }
   return frames;
@@ -81,16 +81,17 @@ std::span<const ParticleView> CachedFrames::at_step(std::uint64_t step) {
     // The file's layers are those of the effect's with live particles, in the effect's order.
     std::size_t next_style = 0;
     for (std::size_t l = 0; l < frame_.layers.size(); ++l) {
-      while (next_style < effect.layers.size() && effect.layers[next_style].layer != frame_.layers[l]) ++next_style;
+      while (next_style < effect.layers.size() && effect.layers[next_style].blueprint->name != frame_.layers[l]) ++next_style;
       if (next_style == effect.layers.size()) {
         refuse("has layer \"" + frame_.layers[l] + "\", which effect \"" + effect.name +
                "\" of the scene does not have (in that order)");
       }
       const LayerStyle& style = effect.layers[next_style++];
+      const std::string& layer_name = style.blueprint->name;
       const std::size_t first = frame_.layer_start[l], count = frame_.layer_start[l + 1] - first;
-      if (count == 0) refuse("lists layer \"" + style.layer + "\" with no particles");
+      if (count == 0) refuse("lists layer \"" + layer_name + "\" with no particles");
       if (!style.springs.empty() && *std::max_element(style.springs.begin(), style.springs.end()) >= count) {
-        refuse("holds " + std::to_string(count) + " particles of layer \"" + style.layer +
+        refuse("holds " + std::to_string(count) + " particles of layer \"" + layer_name +
                "\", fewer than the scene's springs join");
       }
 
@@ -98,51 +99,32 @@ std::span<const ParticleView> CachedFrames::at_step(std::uint64_t step) {
       if (columns_.size() <= drawn) columns_.resize(drawn + 1);
       LayerColumns& columns = columns_[drawn++];
       const struct {
-        std::vector<float>* to;
+        Attribute attribute;
         const std::vector<float>* from;
-      } pairs[] = {{&columns.x, &frame_.x},         {&columns.y, &frame_.y},       {&columns.z, &frame_.z},
-                   {&columns.vx, &frame_.vx},       {&columns.vy, &frame_.vy},     {&columns.vz, &frame_.vz},
-                   {&columns.red, &frame_.red},     {&columns.green, &frame_.green}, {&columns.blue, &frame_.blue},
-                   {&columns.alpha, &frame_.alpha}, {&columns.size, &frame_.size}, {&columns.age, &frame_.age}};
-      for (const auto& pair : pairs) pair.to->assign(count, 0.0f);
+      } pairs[] = {{Attribute::px, &frame_.x},      {Attribute::py, &frame_.y},        {Attribute::pz, &frame_.z},
+                   {Attribute::vx, &frame_.vx},     {Attribute::vy, &frame_.vy},       {Attribute::vz, &frame_.vz},
+                   {Attribute::red, &frame_.red},   {Attribute::green, &frame_.green}, {Attribute::blue, &frame_.blue},
+                   {Attribute::alpha, &frame_.alpha}, {Attribute::size, &frame_.size}, {Attribute::age, &frame_.age}};
+      const auto to = [&](Attribute a) -> std::vector<float>& { return columns.of[static_cast<std::size_t>(a)]; };
+      for (const auto& pair : pairs) to(pair.attribute).assign(count, 0.0f);
       columns.id.assign(count, 0);
       std::vector<bool> seen(count, false);
       for (std::size_t r = first; r < first + count; ++r) {
         const std::uint32_t at = frame_.pool_index[r];
-        if (at >= count || seen[at]) refuse("is corrupt: layer \"" + style.layer + "\" has a bad pool order");
+        if (at >= count || seen[at]) refuse("is corrupt: layer \"" + layer_name + "\" has a bad pool order");
         seen[at] = true;
-        for (const auto& pair : pairs) (*pair.to)[at] = (*pair.from)[r];
+        for (const auto& pair : pairs) to(pair.attribute)[at] = (*pair.from)[r];
         columns.id[at] = frame_.id[r];
       }
 
       // The view pool_view makes of such a pool: columns it lacks are empty.
-      const auto has = [&](ColumnGroup g) { return contains(style.groups, g); };
-      const auto span = [](const std::vector<float>& v, bool present) {
-        return present ? std::span<const float>(v) : std::span<const float>{};
+      const ColumnGroup groups = style.blueprint->pool.groups;
+      const auto column = [&](Attribute a) {
+        return holds_column(groups, a) ? std::span<const float>(to(a)) : std::span<const float>{};
       };
-      ParticleView view;
-      view.effect_name = effect.name;
-      view.layer_name = style.layer;
-      view.blend = style.blend;
-      view.count = count;
-      view.x = columns.x;
-      view.y = columns.y;
-      view.z = columns.z;
-      view.vx = columns.vx;
-      view.vy = columns.vy;
-      view.vz = columns.vz;
-      view.red = span(columns.red, has(ColumnGroup::colour));
-      view.green = span(columns.green, has(ColumnGroup::colour));
-      view.blue = span(columns.blue, has(ColumnGroup::colour));
-      view.alpha = span(columns.alpha, has(ColumnGroup::colour));
-      view.size = span(columns.size, has(ColumnGroup::size));
-      view.age = span(columns.age, has(ColumnGroup::life));
-      view.id = columns.id;
+      ParticleView view = columns_view(count, column, columns.id, style.blend);
+      show_layer_look(effect.name, *style.blueprint, view);
       view.springs = style.springs;
-      view.stretch = style.stretch;
-      view.sprite = style.sprite;
-      view.lit = style.lit;
-      view.trail = style.trail;
       views_.push_back(view);
     }
   }

@@ -12,18 +12,18 @@
 // Every file is checked against the run: its fingerprint (scene, dt, integrator, seed),
 // its step, the effect and layers the scene has, each layer's pool order a permutation and
 // the springs inside it; anything else is refused with a CacheError naming the file.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
 
-#include <plume/sprite_shape.hpp>
-#include <plume/trail_look.hpp>
 #include <plume/world.hpp>
 
 #include "core/particle_pool.hpp"
 #include "effects/cache/cache_frame.hpp"
+#include "effects/presets/layer_blueprint.hpp"
 
 namespace plume::cli {
 
@@ -47,24 +47,20 @@ class CachedFrames {
   std::span<const ParticleView> at_step(std::uint64_t step);
 
  private:
-  // What the scene says of one layer of one effect.
+  // What the scene says of one layer of one effect: its blueprint (in the World's
+  // effect), blend mode and springs.
   struct LayerStyle {
-    std::string layer;
+    const LayerBlueprint* blueprint = nullptr;
     BlendMode blend = BlendMode::alpha;
-    float stretch = 0.0f;
-    SpriteShape sprite = SpriteShape::round;
-    bool lit = false;
-    TrailLook trail{};
-    ColumnGroup groups{};
     std::vector<std::uint32_t> springs;
   };
   struct EffectStyle {
     std::string name;
     std::vector<LayerStyle> layers;
   };
-  // A layer read back, its rows in pool order.
+  // A layer read back, its rows in pool order: a column per attribute the cache holds.
   struct LayerColumns {
-    std::vector<float> x, y, z, vx, vy, vz, red, green, blue, alpha, size, age;
+    std::array<std::vector<float>, kAttributeCount> of;
     std::vector<std::uint64_t> id;
   };
 

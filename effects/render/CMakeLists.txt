@@ -8,6 +8,7 @@ add_library(plume_render STATIC
   frame_pipeline.cpp
   gl_context.cpp
   gl_program.cpp
+  gl_target.cpp
   hdr_frame.cpp
   motion_blur.cpp
   png_file.cpp

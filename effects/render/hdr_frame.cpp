@@ -4,6 +4,7 @@
 #include <GL/glcorearb.h>
 
 #include "effects/render/gl_program.hpp"
+#include "effects/render/gl_target.hpp"
 #include "effects/render/post_shaders.hpp"
 #include <string>
 
@@ -14,26 +15,6 @@ namespace {
 
 // The bloom chain's scale: a low-resolution pixel covers kDownsample^2 full pixels.
 constexpr int kDownsample = 4;
-
-GLuint float_texture(int width, int height, GLint filter) {
-  GLuint texture = 0;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_HALF_FLOAT, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  return texture;
-}
-
-GLuint target_of(GLuint texture) {
-  GLuint target = 0;
-  glGenFramebuffers(1, &target);
-  glBindFramebuffer(GL_FRAMEBUFFER, target);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-  return target;
-}
 
 void require_complete(const char* what) {
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
@@ -56,8 +37,8 @@ HdrFrame::HdrFrame(int width, int height)
       low_height_((height + kDownsample - 1) / kDownsample) {
   // Linear filtering serves the bright pass, whose bilinear taps each average 2 x 2; the
   // tone map reads texel for texel (texelFetch ignores the filter).
-  colour_ = float_texture(width, height, GL_LINEAR);
-  target_ = target_of(colour_);
+  colour_ = new_colour_texture(width, height, GL_RGBA16F, GL_HALF_FLOAT, GL_LINEAR);
+  target_ = new_colour_target(colour_);
   glGenRenderbuffers(1, &depth_);
   glBindRenderbuffer(GL_RENDERBUFFER, depth_);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
@@ -65,8 +46,8 @@ HdrFrame::HdrFrame(int width, int height)
   try {
     require_complete("target");
     for (int i = 0; i < 2; ++i) {
-      low_[i] = float_texture(low_width_, low_height_, GL_LINEAR);
-      low_targets_[i] = target_of(low_[i]);
+      low_[i] = new_colour_texture(low_width_, low_height_, GL_RGBA16F, GL_HALF_FLOAT, GL_LINEAR);
+      low_targets_[i] = new_colour_target(low_[i]);
       require_complete("bloom target");
     }
     passes_ = std::make_unique<Passes>();

@@ -5,6 +5,7 @@
 
 #include <string_view>
 
+#include "effects/render/gl_target.hpp"
 #include "effects/render/post_shaders.hpp"
 #include "effects/render/render_error.hpp"
 
@@ -18,26 +19,15 @@ out vec4 colour;
 void main() { colour = weight * texelFetch(source, ivec2(gl_FragCoord.xy), 0); }
 )";
 
-GLuint texture_of(int width, int height, GLint format, GLenum type) {
-  GLuint texture = 0;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, format, width, height, 0, GL_RGBA, type, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  return texture;
-}
-
 }  // namespace
 
 MotionBlur::MotionBlur(int width, int height)
     : width_(width), height_(height), scaled_("motion blur", shaders::kFullScreenVertex, kScaledFragment) {
   GLint drawn = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawn);
-  accumulator_ = texture_of(width, height, GL_RGBA32F, GL_FLOAT);
-  glGenFramebuffers(1, &target_);
-  glBindFramebuffer(GL_FRAMEBUFFER, target_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, accumulator_, 0);
+  // Nearest filtering: every pass reads texel for texel.
+  accumulator_ = new_colour_texture(width, height, GL_RGBA32F, GL_FLOAT, GL_NEAREST);
+  target_ = new_colour_target(accumulator_);
   const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(drawn));
   if (!complete) {
@@ -77,7 +67,7 @@ void MotionBlur::add(unsigned texture, float weight, bool first) {
 }
 
 void MotionBlur::add_framebuffer(float weight, bool first) {
-  if (copy_ == 0) copy_ = texture_of(width_, height_, GL_RGBA8, GL_UNSIGNED_BYTE);
+  if (copy_ == 0) copy_ = new_colour_texture(width_, height_, GL_RGBA8, GL_UNSIGNED_BYTE, GL_NEAREST);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, copy_);
   glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, width_, height_);

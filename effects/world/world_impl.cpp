@@ -487,12 +487,7 @@ void WorldImpl::update_views() {
       if (!layer.system || layer.system->pool().alive() == 0) continue;
       ParticleView view = pool_view(layer.system->pool(), effect.blend());
       view.effect = handle_of(s);
-      view.effect_name = effect.name();
-      view.layer_name = layer.blueprint.name;
-      view.stretch = layer.blueprint.stretch;
-      view.sprite = layer.blueprint.sprite;
-      view.lit = layer.blueprint.lit;
-      view.trail = layer.blueprint.trail;
+      show_layer_look(effect.name(), layer.blueprint, view);
       if (l < slots_[s].spring_ends.size()) view.springs = slots_[s].spring_ends[l];
       views_.push_back(view);
     }
