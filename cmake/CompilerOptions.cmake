@@ -30,13 +30,16 @@ if(PLUME_SANITIZE_ADDRESS)
   target_link_options(plume_options INTERFACE -fsanitize=address,undefined)
 endif()
 # Fuzzers: every library is instrumented for libFuzzer's coverage and checked by ASan and
-# UBSan; only the fuzz targets themselves link libFuzzer's main (tests/fuzz/).
+# UBSan (but for the third-party checks cmake/ubsan_ignore.txt lists); only the fuzz
+# targets themselves link libFuzzer's main (tests/fuzz/). cmake/sanitize.sh address runs
+# the test suite in such a build too.
 if(PLUME_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "PLUME_BUILD_FUZZERS needs Clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   target_compile_options(plume_options INTERFACE
-    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+    -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/cmake/ubsan_ignore.txt)
   target_link_options(plume_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(PLUME_SANITIZE_THREAD)

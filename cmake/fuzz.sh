@@ -1,21 +1,18 @@
 #!/usr/bin/env bash
 # Fuzzes the scene and tableau loaders for a bounded time each:
 #   cmake/fuzz.sh [SECONDS]      (default 60 per fuzzer)
-# Builds the libFuzzer harnesses of tests/fuzz/ with Clang, ASan and UBSan in build-fuzz/
-# (or $PLUME_FUZZ_BUILD_DIR), seeds each from a scratch copy of its corpus (every example
-# scene; tests/fuzz/tableau_seeds/), so the repository stays clean, and fails on any crash,
-# leak, timeout or out-of-memory. A failing input is kept as <build>/<fuzzer>-artifacts/.
+# The libFuzzer harnesses of tests/fuzz/ are those of the ASan + UBSan build, made with Clang
+# by `cmake/sanitize.sh address` in build-asan/ (or $PLUME_SANITIZE_BUILD_DIR), which this
+# brings up to date first (nothing to do after that stage). Each is seeded from a scratch
+# copy of its corpus (every example scene; tests/fuzz/tableau_seeds/), so the repository
+# stays clean, and fails on any crash, leak, timeout or out-of-memory. A failing input is
+# kept as <build>/<fuzzer>-artifacts/.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${1:-60}
-build=${PLUME_FUZZ_BUILD_DIR:-$root/build-fuzz}
-jobs=${PLUME_JOBS:-$(nproc)}
-compiler=${PLUME_FUZZ_CXX:-$(command -v clang++ || command -v clang++-14)}
+build=${PLUME_SANITIZE_BUILD_DIR:-$root/build-asan}
 
-cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DPLUME_BUILD_FUZZERS=ON -DPLUME_BUILD_TESTS=OFF -DPLUME_BUILD_BENCHMARKS=OFF -DPLUME_BUILD_CLI=OFF \
-  -DPLUME_BUILD_RENDER=OFF -DPLUME_BUILD_EXAMPLES=OFF >/dev/null
-cmake --build "$build" -j"$jobs" --target plume_scene_loader_fuzz plume_tableau_loader_fuzz
+PLUME_SANITIZE_BUILD_DIR="$build" "$root/cmake/sanitize.sh" address build
 
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 run_fuzzer() {

@@ -26,10 +26,7 @@ target_link_libraries(plume_world_tests PRIVATE Plume::engine)
 # allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
 target_link_options(plume_world_tests PRIVATE "LINKER:--wrap=malloc")
 # The guard tests run the built program too.
-add_dependencies(plume_world_tests plume)
-target_compile_definitions(plume_world_tests PRIVATE
-  PLUME_EXECUTABLE="$<TARGET_FILE:plume>"
-  PLUME_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+plume_tests_run_the_program(plume_world_tests)
 
 # Scene reading, the presets, the World's parts, the program and the renderer, with their internals.
 plume_test_binary(plume_effects_tests
@@ -80,8 +77,4 @@ plume_test_binary(plume_effects_tests
 target_link_libraries(plume_effects_tests PRIVATE plume::engine_internals plume::checkpoint Plume::render OpenVDB::openvdb)
 # allocation_counter.cpp counts the binary's mallocs, for the step-allocates-nothing check.
 target_link_options(plume_effects_tests PRIVATE "LINKER:--wrap=malloc")
-# The end-to-end tests run the built program on the example scenes.
-add_dependencies(plume_effects_tests plume)
-target_compile_definitions(plume_effects_tests PRIVATE
-  PLUME_EXECUTABLE="$<TARGET_FILE:plume>"
-  PLUME_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+plume_tests_run_the_program(plume_effects_tests)
