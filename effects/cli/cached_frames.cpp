@@ -81,7 +81,9 @@ std::span<const ParticleView> CachedFrames::at_step(std::uint64_t step) {
     // The file's layers are those of the effect's with live particles, in the effect's order.
     std::size_t next_style = 0;
     for (std::size_t l = 0; l < frame_.layers.size(); ++l) {
-      while (next_style < effect.layers.size() && effect.layers[next_style].blueprint->name != frame_.layers[l]) ++next_style;
+      while (next_style < effect.layers.size() && effect.layers[next_style].blueprint->name != frame_.layers[l]) {
+        ++next_style;
+      }
       if (next_style == effect.layers.size()) {
         refuse("has layer \"" + frame_.layers[l] + "\", which effect \"" + effect.name +
                "\" of the scene does not have (in that order)");
@@ -108,11 +110,11 @@ std::span<const ParticleView> CachedFrames::at_step(std::uint64_t step) {
       const auto to = [&](Attribute a) -> std::vector<float>& { return columns.of[static_cast<std::size_t>(a)]; };
       for (const auto& pair : pairs) to(pair.attribute).assign(count, 0.0f);
       columns.id.assign(count, 0);
-      std::vector<bool> seen(count, false);
+      placed_.assign(count, 0);
       for (std::size_t r = first; r < first + count; ++r) {
         const std::uint32_t at = frame_.pool_index[r];
-        if (at >= count || seen[at]) refuse("is corrupt: layer \"" + layer_name + "\" has a bad pool order");
-        seen[at] = true;
+        if (at >= count || placed_[at]) refuse("is corrupt: layer \"" + layer_name + "\" has a bad pool order");
+        placed_[at] = 1;
         for (const auto& pair : pairs) to(pair.attribute)[at] = (*pair.from)[r];
         columns.id[at] = frame_.id[r];
       }

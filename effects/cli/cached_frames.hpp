@@ -70,6 +70,7 @@ class CachedFrames {
   std::vector<EffectStyle> effects_;
   CacheFrame frame_;
   std::vector<LayerColumns> columns_;  // one per layer drawn, reused frame to frame
+  std::vector<std::uint8_t> placed_;   // the pool slots a layer's rows have filled so far
   std::vector<ParticleView> views_;
 };
 
