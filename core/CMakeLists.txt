@@ -5,8 +5,10 @@ target_sources(plume_engine PRIVATE
   colliders/collider_grid.cpp
   colliders/collider_set.cpp
   colliders/contact_buffer.cpp
+  colliders/contact_sink.cpp
   colliders/height_field.cpp
   colliders/level_set.cpp
+  colliders/plane_impacts.cpp
   colliders/solid_box.cpp
   colliders/solid_capsule.cpp
   colliders/solid_sphere.cpp

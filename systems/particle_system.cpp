@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/colliders/plane_impacts.hpp"
 #include "core/parallel.hpp"
 #include "systems/contact_log.hpp"
 #include "systems/particle_euler.hpp"
@@ -237,20 +238,28 @@ void ParticleSystem::collide(const Run& run, Scratch& s) {
   if (planes == 0 && model_.colliders.empty()) return;
   const ParticleSpan start{run.particles.n, s.start_x.data(), s.start_y.data(), s.start_z.data(),
                            s.start_vx.data(), s.start_vy.data(), s.start_vz.data()};
+  // Plane p's impacts are reported as collider (colliders + p) of the events.
+  const auto plane_id = static_cast<std::uint32_t>(model_.colliders.colliders().size());
   Executor::blocks(run.particles.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
+    const std::size_t first = run.begin + b;
+    const ParticleSpan particles = run.particles.subspan(b, e - b);
+    std::uint8_t* const dying = pool_.marks() + first;
+    ContactSink sink;
+    if (contacts_) {
+      sink = {&contacts_->local(), contacts_->reaction(), first, pool_.serial() + first,
+              pool_.column(Attribute::inverse_mass) + first};
+    }
     for (std::size_t p = 0; p < planes; ++p) {
-      plume::collide(model_.planes[p], s.contact[p].data() + b, run.particles.subspan(b, e - b),
+      const std::uint32_t* contact = s.contact[p].data() + b;
+      if (contacts_) {
+        record_plane_impacts(model_.planes[p], plane_id + static_cast<std::uint32_t>(p), contact, particles, dying,
+                             sink);
+      }
+      plume::collide(model_.planes[p], contact, particles,
                      StepStart{s.start_x.data() + b, s.start_y.data() + b, s.start_z.data() + b});
     }
     if (model_.colliders.empty()) return;
-    const std::size_t first = run.begin + b;
-    if (!contacts_) {
-      model_.colliders.collide(run.particles.subspan(b, e - b), start.subspan(b, e - b), pool_.marks() + first);
-      return;
-    }
-    const ContactSink sink{&contacts_->local(), contacts_->reaction(), first, pool_.serial() + first,
-                           pool_.column(Attribute::inverse_mass) + first};
-    model_.colliders.collide(run.particles.subspan(b, e - b), start.subspan(b, e - b), pool_.marks() + first, &sink);
+    model_.colliders.collide(particles, start.subspan(b, e - b), dying, contacts_ ? &sink : nullptr);
   });
 }
 

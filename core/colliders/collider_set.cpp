@@ -101,18 +101,7 @@ std::size_t ColliderSet::collide(const ParticleSpan& now, const ParticleSpan& st
                                                     sink ? &impact : nullptr, &impacted);
       if (result == ContactResult::killed) dying[i] = 1;
       touched = touched || result != ContactResult::none;
-      if (!impacted) return;
-      sink->buffer->record({sink->first + i, k, impact.speed, impact.point, impact.normal, sink->serial[i]});
-      const ContactReaction& reaction = sink->reaction;
-      if (!(impact.speed >= reaction.min_speed)) return;
-      if (reaction.kill) dying[i] = 1;
-      if (reaction.stick) {
-        // Stopped dead where it hit, and no force moves it again: it stays until it dies.
-        state.position = impact.point;
-        state.velocity = Vec3f::Zero();
-        sink->inverse_mass[i] = 0.0f;
-        stuck = true;
-      }
+      if (impacted) stuck = react_to_impact(*sink, i, k, impact, state, dying);
     });
     if (!touched) return;
     ++contacts;

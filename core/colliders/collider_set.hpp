@@ -14,20 +14,10 @@
 
 #include "core/colliders/collider.hpp"
 #include "core/colliders/collider_grid.hpp"
-#include "core/colliders/contact_buffer.hpp"
+#include "core/colliders/contact_sink.hpp"
 #include "core/particle_span.hpp"
 
 namespace plume {
-
-// Where collide() reports impacts (contact_event.hpp) and how the particles react to them,
-// for a span of particles.
-struct ContactSink {
-  ContactBuffer* buffer = nullptr;     // this worker's
-  ContactReaction reaction;
-  std::uint64_t first = 0;             // the pool index of the span's particle 0
-  const std::uint64_t* serial = nullptr;  // the span's serials
-  float* inverse_mass = nullptr;       // the span's, zeroed for particles that stick
-};
 
 class ColliderSet {
  public:

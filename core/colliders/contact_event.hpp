@@ -14,7 +14,8 @@ namespace plume {
 
 struct ContactEvent {
   std::uint64_t particle = 0;  // the particle's index in its pool during the step
-  std::uint32_t collider = 0;  // the collider's index in its set
+  std::uint32_t collider = 0;  // the collider's index in its set; past its end, plane
+                               // (collider - set size) of the system's planes
   float speed = 0.0f;          // |N . V| relative to the surface, m/s
   Vec3f position{0.0f, 0.0f, 0.0f};  // the contact point on the surface
   Vec3f normal{0.0f, 1.0f, 0.0f};    // the surface's unit normal there, towards the particle
@@ -22,7 +23,8 @@ struct ContactEvent {
 };
 
 // The order events are kept and merged in: by particle index, then collider, which is the
-// pool's order whatever the threads did (a particle meets each collider at most once a step).
+// pool's order whatever the threads did (a particle meets each collider and plane at most
+// once a step).
 [[nodiscard]] constexpr bool comes_before(const ContactEvent& a, const ContactEvent& b) noexcept {
   return a.particle < b.particle || (a.particle == b.particle && a.collider < b.collider);
 }

@@ -99,7 +99,8 @@ ClothEffect parse_cloth_effect(const JsonObject& o) {
 }
 
 ParticleSystem build_cloth_system(const ClothEffect& effect, const EffectPlacement& placement,
-                                  std::span<const ForceField> shared_forces, std::span<const Plane> shared_planes) {
+                                  std::span<const ForceField> shared_forces, std::span<const Plane> shared_planes,
+                                  std::span<const Collider> shared_colliders) {
   const P& p = effect.parameters;
   ClothDescription cloth;
   cloth.width = p.width;
@@ -114,7 +115,8 @@ ParticleSystem build_cloth_system(const ClothEffect& effect, const EffectPlaceme
   cloth.bend = p.bend;
   cloth.pinned_corners = p.pinned_corners;
   cloth.pinned_indices = p.pinned;
-  return make_spring_system(make_cloth(cloth), spring_effect_model(shared_forces, shared_planes, p.gravity, p.drag),
+  return make_spring_system(make_cloth(cloth),
+                            spring_effect_model(shared_forces, shared_planes, shared_colliders, p.gravity, p.drag),
                             placement.velocity);
 }
 

@@ -13,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "core/colliders/collider.hpp"
 #include "core/vec3.hpp"
 #include "effects/presets/preset_parameter.hpp"
 #include "effects/scene/effect_placement.hpp"
@@ -47,8 +48,9 @@ std::span<const PresetParameter<ClothParameters>> cloth_parameters();
 ClothEffect parse_cloth_effect(const JsonObject& o);
 
 // The cloth's particle system, spawned at the placement: the scene's forces, then gravity
-// (unless the scene's include one) and drag; the scene's planes.
+// (unless the scene's include one) and drag; the scene's planes and colliders.
 ParticleSystem build_cloth_system(const ClothEffect& effect, const EffectPlacement& placement,
-                                  std::span<const ForceField> shared_forces, std::span<const Plane> shared_planes);
+                                  std::span<const ForceField> shared_forces, std::span<const Plane> shared_planes,
+                                  std::span<const Collider> shared_colliders);
 
 }  // namespace plume

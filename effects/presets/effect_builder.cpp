@@ -55,10 +55,12 @@ Effect build_effect(const EffectSpec& d, const SceneContext& scene) {
       return Effect(d.name, d.type, d.placement, build_system(e, scene.forces, scene.planes, scene.colliders));
     }
     Effect operator()(const ClothEffect& e) const {
-      return Effect(d.name, d.type, d.placement, build_cloth_system(e, d.placement, scene.forces, scene.planes));
+      return Effect(d.name, d.type, d.placement,
+                    build_cloth_system(e, d.placement, scene.forces, scene.planes, scene.colliders));
     }
     Effect operator()(const JelloEffect& e) const {
-      return Effect(d.name, d.type, d.placement, build_jello_system(e, d.placement, scene.forces, scene.planes));
+      return Effect(d.name, d.type, d.placement,
+                    build_jello_system(e, d.placement, scene.forces, scene.planes, scene.colliders));
     }
     Effect operator()(const FluidEffect& e) const {
       return Effect(d.name, d.type, d.placement, build_fluid_system(e, scene.forces, scene.planes));

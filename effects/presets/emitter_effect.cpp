@@ -42,7 +42,7 @@ constexpr std::array kParameters = {
     parameter<&P::ground_restitution, &JsonNode::unit_interval_real>("ground_restitution", "bounce off the ground, 0 to 1"),
     parameter<&P::ground_friction, &JsonNode::non_negative_real>("ground_friction", "Coulomb friction on the ground"),
     parameter<&P::on_collision, on_collision>(
-        "on_collision", "on a collider impact: {\"kill\", \"stick\", \"count\" children into layer \"spawn\", ...} (README: Collision events)"),
+        "on_collision", "on an impact on a collider or plane: {\"kill\", \"stick\", \"count\" children into layer \"spawn\", ...} (README: Collision events)"),
     parameter<&P::max_particles, particle_budget>("max_particles", "pool cap; spawns beyond it are dropped and counted"),
     parameter<&P::blend, blend_mode>("blend", "how the renderer blends: additive or alpha"),
     parameter<&P::stretch, &JsonNode::non_negative_real>("stretch", "sprites drawn as streaks along the velocity over the path of this many s; 0 round"),

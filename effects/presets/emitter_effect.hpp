@@ -67,7 +67,7 @@ struct EmitterEffectParameters {
   std::optional<float> ground;
   float ground_restitution = 0.0f;
   float ground_friction = 0.0f;
-  std::optional<OnCollision> on_collision;  // impacts on colliders: kill, stick, splash
+  std::optional<OnCollision> on_collision;  // impacts on colliders and planes: kill, stick, splash
   // Budget and blending.
   std::uint64_t max_particles = 10000;
   BlendMode blend = BlendMode::alpha;

@@ -46,7 +46,8 @@ JelloEffect parse_jello_effect(const JsonObject& o) {
 }
 
 ParticleSystem build_jello_system(const JelloEffect& effect, const EffectPlacement& placement,
-                                  std::span<const ForceField> shared_forces, std::span<const Plane> shared_planes) {
+                                  std::span<const ForceField> shared_forces, std::span<const Plane> shared_planes,
+                                  std::span<const Collider> shared_colliders) {
   const P& p = effect.parameters;
   JelloDescription jello;
   jello.size = p.size;
@@ -56,7 +57,8 @@ ParticleSystem build_jello_system(const JelloEffect& effect, const EffectPlaceme
   jello.structural = p.structural;
   jello.shear = p.shear;
   jello.bend = p.bend;
-  return make_spring_system(make_jello(jello), spring_effect_model(shared_forces, shared_planes, p.gravity, p.drag),
+  return make_spring_system(make_jello(jello),
+                            spring_effect_model(shared_forces, shared_planes, shared_colliders, p.gravity, p.drag),
                             placement.velocity);
 }
 

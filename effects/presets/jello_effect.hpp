@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <span>
 
+#include "core/colliders/collider.hpp"
 #include "core/vec3.hpp"
 #include "effects/presets/preset_parameter.hpp"
 #include "effects/scene/effect_placement.hpp"
@@ -37,6 +38,7 @@ std::span<const PresetParameter<JelloParameters>> jello_parameters();
 JelloEffect parse_jello_effect(const JsonObject& o);
 
 ParticleSystem build_jello_system(const JelloEffect& effect, const EffectPlacement& placement,
-                                  std::span<const ForceField> shared_forces, std::span<const Plane> shared_planes);
+                                  std::span<const ForceField> shared_forces, std::span<const Plane> shared_planes,
+                                  std::span<const Collider> shared_colliders);
 
 }  // namespace plume

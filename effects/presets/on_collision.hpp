@@ -1,5 +1,5 @@
 #pragma once
-// An emitter preset's "on_collision": what its particles do when they hit a collider at
+// An emitter preset's "on_collision": what its particles do when they hit a collider or plane at
 // min_speed or faster, and the splash they throw up:
 //   "on_collision": {"spawn": "splash", "count": 4, "speed": [1, 2], "spread": 60,
 //                    "min_speed": 1, "kill": true, "stick": false,

@@ -49,7 +49,7 @@ void Effect::report_contacts(std::size_t budget) {
 void Effect::keep_contacts(EffectLayer& layer) const {
   const LayerBlueprint& b = layer.blueprint;
   if (!b.reaction && reported_contacts_ == 0) return;
-  if (layer.system->colliders().empty()) return;
+  if (layer.system->colliders().empty() && layer.system->model().planes.empty()) return;
   layer.system->keep_contacts(std::max(b.contact_budget, reported_contacts_), b.reaction.value_or(ContactReaction{}));
 }
 

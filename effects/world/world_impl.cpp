@@ -393,7 +393,7 @@ void WorldImpl::step_effect(std::size_t s, std::uint64_t& allowance) {
 }
 
 // Each layer's impacts come in pool order; the scene's colliders are the first of every
-// layer's set, so a shape index below their count names one.
+// layer's set, so a shape index below their count names one; past the set come its planes.
 void WorldImpl::collect_collisions(std::size_t s) noexcept {
   if (collision_budget_ == 0) return;
   const Effect& effect = effects_[s];
@@ -403,14 +403,18 @@ void WorldImpl::collect_collisions(std::size_t s) noexcept {
     const ParticleSystem* system = effect.system(l);
     if (system == nullptr) continue;
     collisions_dropped_ += system->contacts_dropped();
+    const auto shapes = static_cast<std::uint32_t>(system->model().colliders.colliders().size());
     for (const ContactEvent& c : system->contacts()) {
       if (step_collisions_ == collision_budget_) {
         ++collisions_dropped_;
         continue;
       }
       ++step_collisions_;
-      const ColliderHandle scene_collider = c.collider < colliders_.size() ? ColliderHandle(c.collider) : ColliderHandle{};
-      collisions_.push_back({handle, scene_collider, static_cast<std::uint32_t>(l), c.collider, now,
+      const bool plane = c.collider >= shapes;
+      const ColliderHandle scene_collider =
+          !plane && c.collider < colliders_.size() ? ColliderHandle(c.collider) : ColliderHandle{};
+      const std::uint32_t shape = plane ? c.collider - shapes : c.collider;
+      collisions_.push_back({handle, scene_collider, static_cast<std::uint32_t>(l), shape, plane, now,
                              to_float3(c.position), to_float3(c.normal), c.speed, c.serial});
     }
   }

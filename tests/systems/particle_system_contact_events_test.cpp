@@ -1,5 +1,5 @@
-// Impacts on colliders reported by the chunked step: where, along which normal and how hard
-// particles hit against the analytic fall, the per-step budget and drop count, the
+// Impacts on colliders and planes reported by the chunked step: where, along which normal and
+// how hard particles hit against the analytic fall, the per-step budget and drop count, the
 // reactions (kill, stick), and the same events at any thread count.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -203,6 +203,84 @@ TEST(ParticleSystemContactEvents, ImpactsKillOrStickFasterThanTheMinimumSpeed) {
       EXPECT_NEAR(pool.column(Attribute::py)[i], 0.1f, 1e-5f);
     }
     for (std::size_t i = 0; i < 10; i += 2) EXPECT_EQ(pool.column(Attribute::inverse_mass)[i], 1.0f);
+  }
+}
+
+// Particles dropped from rest from heights 0.5 + 0.1 i m onto the plane through the origin
+// with normal n (no bounce), above a unit sphere off to the side at x = 100 (collider 0, so
+// that the plane is the events' collider 1), at x = 0.2 i.
+ParticleSystem drop_on_plane(const Vec3f& n, std::size_t count) {
+  ParticleModel model;
+  model.forces = {Gravity{{0.0f, -kG, 0.0f}}};
+  Plane ground;
+  ground.normal = n;
+  ground.restitution = 0.0f;
+  model.planes = {ground};
+  Collider far;
+  far.shape = SolidSphere{{100, 0, 0}, 1.0f};
+  model.colliders = ColliderSet({far});
+  ParticleSystem system({count, {}}, std::move(model));
+  system.pool().spawn(count);
+  ParticlePool& pool = system.pool();
+  for (std::size_t i = 0; i < count; ++i) {
+    pool.column(Attribute::px)[i] = 0.2f * static_cast<float>(i);
+    pool.column(Attribute::py)[i] = 0.5f + 0.1f * static_cast<float>(i);
+    pool.column(Attribute::inverse_mass)[i] = 1.0f;
+  }
+  return system;
+}
+
+TEST(ParticleSystemContactEvents, ParticlesDroppedOnAPlaneHitAtTheirFootAsHardAsTheFallPredicts) {
+  // Level, and tilted by 30 degrees about z.
+  for (const Vec3f& n : {Vec3f(0, 1, 0), Vec3f(-0.5f, std::sqrt(0.75f), 0)}) {
+    ParticleSystem system = drop_on_plane(n, 8);
+    system.keep_contacts(64);
+    std::map<std::uint64_t, ContactEvent> hits;
+    std::size_t events = 0;
+    for (int s = 0; s < 1000; ++s) {
+      system.step(Integrator::symplectic_euler, kStep);
+      for (const ContactEvent& e : system.contacts()) {
+        ++events;
+        hits.emplace(e.serial, e);
+      }
+    }
+    // One each: after it, the particle rests (or slides) on the plane, which is not news.
+    EXPECT_EQ(events, 8u);
+    ASSERT_EQ(hits.size(), 8u);
+    for (const auto& [serial, e] : hits) {
+      const float x = 0.2f * static_cast<float>(serial);
+      // A vertical fall meets the plane n . X = 0 at y = -n_x x / n_y.
+      const float y = -n.x() * x / n.y();
+      EXPECT_EQ(e.collider, 1u) << "the plane comes after the one collider";
+      EXPECT_NEAR(e.normal.dot(n), 1.0f, 1e-6f);
+      EXPECT_NEAR(e.position.dot(n), 0.0f, 1e-5f) << "on the plane";
+      EXPECT_NEAR(e.position.x(), x, 2e-3f) << "at the particle's foot, at most epsilon along n from it";
+      EXPECT_NEAR(e.position.y(), y, 2e-3f);
+      // |V_N| = sqrt(2 g h) n_y, the step's end velocity at most g dt ahead.
+      const float h = 0.5f + 0.1f * static_cast<float>(serial) - y;
+      EXPECT_NEAR(e.speed, std::sqrt(2.0f * kG * h) * n.y(), kG * static_cast<float>(kStep) + 1e-3f) << serial;
+    }
+  }
+}
+
+TEST(ParticleSystemContactEvents, PlaneImpactsKillOrStickAsColliderImpactsDo) {
+  for (const bool kill : {true, false}) {
+    ParticleSystem system = drop_on_plane({0, 1, 0}, 8);
+    system.keep_contacts(0, ContactReaction{0.0f, kill, !kill});
+    for (int s = 0; s < 1000; ++s) system.step(Integrator::symplectic_euler, kStep);
+    const ParticlePool& pool = system.pool();
+    if (kill) {
+      EXPECT_EQ(pool.alive(), 0u);
+      continue;
+    }
+    ASSERT_EQ(pool.alive(), 8u);
+    for (std::size_t i = 0; i < 8; ++i) {
+      // Stuck on the plane where it landed, for good.
+      EXPECT_NEAR(pool.column(Attribute::px)[i], 0.2f * static_cast<float>(i), 1e-6f);
+      EXPECT_NEAR(pool.column(Attribute::py)[i], 0.0f, 1e-6f);
+      EXPECT_EQ(pool.column(Attribute::vy)[i], 0.0f);
+      EXPECT_EQ(pool.column(Attribute::inverse_mass)[i], 0.0f);
+    }
   }
 }
 

@@ -1,5 +1,5 @@
-// The "cloth" and "jello" scene effects: defaults, placement and pins, the scene's planes
-// and wind acting on them, errors naming the JSON path, and the example scenes.
+// The "cloth" and "jello" scene effects: defaults, placement and pins, the scene's planes,
+// colliders and wind acting on them, errors naming the JSON path, and the example scenes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -93,6 +93,53 @@ float mean(const ParticlePool& pool, Attribute a) {
   double sum = 0.0;
   for (float value : pool.live(a)) sum += value;
   return static_cast<float>(sum / static_cast<double>(pool.alive()));
+}
+
+TEST(SpringEffects, ClothDrapesOverTheScenesSphereAndNeverEntersIt) {
+  // A flat 1.1 m square, 12 x 12 particles, unpinned, dropped from 0.5 m above a rock of
+  // radius 0.4 m at the origin: it comes to rest on the rock's top with its edges hanging.
+  World world(parse_scene(R"({"dt": 0.004166666666666667, "integrator": "implicit_euler",
+      "colliders": [{"type": "sphere", "name": "rock", "centre": [0, 0, 0], "radius": 0.4, "friction": 0.8,
+                     "restitution": 0}],
+      "effects": [{"type": "cloth", "position": [-0.55, 0.9, -0.55], "width": 12, "height": 12, "spacing": 0.1,
+                   "across": [1, 0, 0], "down": [0, 0, 1], "pinned_corners": []}]})", "drape.json"),
+              {.threads = 2});
+  const ParticlePool& pool = WorldAccess::impl(world).effects()[0].system()->pool();
+  float closest = 1.0f;
+  for (int i = 0; i < 480; ++i) {
+    world.step();
+    for (std::size_t k = 0; k < pool.alive(); ++k) {
+      const Vec3f p(pool.column(Attribute::px)[k], pool.column(Attribute::py)[k], pool.column(Attribute::pz)[k]);
+      closest = std::min(closest, p.norm());
+    }
+  }
+  EXPECT_GE(closest, 0.4f - 1e-4f) << "no particle inside the rock";
+  const float* y = pool.column(Attribute::py);
+  const float top = *std::max_element(y, y + pool.alive());
+  EXPECT_LT(top, 0.4f + 0.05f) << "resting on the rock, not above it";
+  EXPECT_GT(top, 0.4f - 0.05f) << "held up by the rock";
+  for (const std::size_t corner : {0u, 11u, 132u, 143u}) EXPECT_LT(y[corner], top - 0.1f) << "corner " << corner;
+  EXPECT_TRUE(state_is_finite(pool));
+}
+
+TEST(SpringEffects, AJelloLandsOnTheScenesRoofAndStaysOnIt) {
+  // A 3 x 3 x 3 jello 0.4 m across, dropped from 1 m onto a 2 m x 2 m box whose top is at y = 0.
+  World world(parse_scene(R"({"dt": 0.004166666666666667, "integrator": "implicit_euler",
+      "colliders": [{"type": "box", "centre": [0, -0.1, 0], "half_extents": [1, 0.1, 1], "friction": 0.5}],
+      "effects": [{"type": "jello", "position": [-0.2, 1, -0.2], "size": 3, "spacing": 0.2}]})", "roof.json"),
+              {.threads = 2});
+  const ParticlePool& pool = WorldAccess::impl(world).effects()[0].system()->pool();
+  float lowest = 1.0f;
+  for (int i = 0; i < 480; ++i) {
+    world.step();
+    const float* y = pool.column(Attribute::py);
+    lowest = std::min(lowest, *std::min_element(y, y + pool.alive()));
+  }
+  EXPECT_GE(lowest, -1e-4f) << "never through the roof";
+  const float* y = pool.column(Attribute::py);
+  EXPECT_LT(*std::min_element(y, y + pool.alive()), 0.01f) << "resting on it";
+  EXPECT_NEAR(mean(pool, Attribute::vy), 0.0f, 0.01f);
+  EXPECT_TRUE(state_is_finite(pool));
 }
 
 TEST(SpringEffects, AGravityInTheSceneReplacesTheEffectsOwnSoItFallsAtOneG) {

@@ -1,6 +1,7 @@
-// A game reading the impacts on colliders through the public API: where, along which normal
-// and how hard particles hit, which scene collider, the per-step budget and drop count, the
-// speed relative to a moving collider's surface, and on_collision's splash, kill and stick.
+// A game reading the impacts on colliders and planes through the public API: where, along
+// which normal and how hard particles hit, which scene collider or plane, the per-step budget
+// and drop count, the speed relative to a moving collider's surface, and on_collision's
+// splash, kill and stick.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,6 +47,34 @@ TEST(WorldCollisionEvents, DropsFallingOnARockHitWhereAndAsHardAsTheFallSays) {
     const float expected = std::sqrt(2.0f * 9.81f * (2.0f + 0.1f * i - y)) * y;
     EXPECT_NEAR(e.speed, expected, 9.81f * 0.001f + 1e-3f);
     EXPECT_GT(e.time, std::sqrt(2.0 * (2.0 + 0.1 * i - y) / 9.81) - 0.002);
+  }
+}
+
+TEST(WorldCollisionEvents, DropsFallingOnTheGroundPlaneReportItAsAPlane) {
+  World world(parse_scene(R"({"dt": 0.001, "collision_events": {"budget": 100},
+    "planes": [{"point": [0, 0, 0], "normal": [0, 1, 0], "restitution": 0}],
+    "colliders": [{"type": "sphere", "name": "rock", "centre": [50, 0, 0], "radius": 1}],
+    "effects": [{"type": "particles", "name": "drops", "forces": [{"type": "gravity", "g": [0, -9.81, 0]}],
+                 "particles": [{"x": [0, 1, 0]}, {"x": [1, 1.5, 2]}]}]})", "ground.json"),
+              {.threads = 2});
+  std::vector<CollisionEvent> hits;
+  for (int s = 0; s < 800; ++s) {
+    world.step();
+    hits.insert(hits.end(), world.collisions().begin(), world.collisions().end());
+  }
+  ASSERT_EQ(hits.size(), 2u);
+  for (const CollisionEvent& e : hits) {
+    const float x = e.particle == 0 ? 0.0f : 1.0f, z = e.particle == 0 ? 0.0f : 2.0f;
+    const float h = e.particle == 0 ? 1.0f : 1.5f;
+    EXPECT_TRUE(e.plane);
+    EXPECT_EQ(e.shape, 0u);
+    EXPECT_FALSE(e.collider) << "a plane is not a collider";
+    EXPECT_EQ(e.effect, world.find("drops"));
+    EXPECT_NEAR(e.position.x, x, 1e-5f);
+    EXPECT_NEAR(e.position.y, 0.0f, 1e-6f);
+    EXPECT_NEAR(e.position.z, z, 1e-5f);
+    EXPECT_NEAR(e.normal.y, 1.0f, 1e-6f);
+    EXPECT_NEAR(e.speed, std::sqrt(2.0f * 9.81f * h), 9.81f * 0.001f + 1e-3f);
   }
 }
 
@@ -159,23 +188,35 @@ TEST(WorldCollisionEvents, OnCollisionKillsTheDropAndSplashesAtTheContact) {
   EXPECT_LT(rain->count, 60u);  // the ones in the air
 }
 
-TEST(WorldCollisionEvents, OnCollisionStickHoldsSnowWhereItLands) {
-  World world(parse_scene(R"({"colliders": [{"type": "box", "centre": [0, -0.1, 0], "half_extents": [100, 0.1, 100]}],
+// Snow with "on_collision": {"stick": true}, blown along x at 2 m/s from 1 m over a ground
+// that `ground` (JSON keys) makes: after 3 s over a hundred flakes lie on it, still, where they
+// landed (the wind no longer carries them), none below it.
+void snow_sticks_on(const std::string& ground) {
+  World world(parse_scene("{" + ground + R"(,
     "effects": [{"type": "snow", "position": [0, 1, 0], "rate": 100, "lifetime": 100, "wind": [2, 0, 0], "ground": null,
                  "on_collision": {"stick": true}}]})", "settle.json"),
               {.threads = 2});
-  for (int s = 0; s < 720; ++s) world.step();  // 3 s
+  for (int s = 0; s < 720; ++s) world.step();
   ASSERT_EQ(world.particles().size(), 1u);
   const ParticleView& snow = world.particles()[0];
   std::size_t landed = 0;
   for (std::size_t i = 0; i < snow.count; ++i) {
     if (snow.y[i] > 1e-3f) continue;
     ++landed;
-    EXPECT_EQ(snow.vx[i], 0.0f);  // the wind no longer carries it
+    EXPECT_GT(snow.y[i], -1e-6f);
+    EXPECT_EQ(snow.vx[i], 0.0f);
     EXPECT_EQ(snow.vy[i], 0.0f);
     EXPECT_EQ(snow.vz[i], 0.0f);
   }
   EXPECT_GT(landed, 100u);
+}
+
+TEST(WorldCollisionEvents, OnCollisionStickHoldsSnowWhereItLands) {
+  snow_sticks_on(R"("colliders": [{"type": "box", "centre": [0, -0.1, 0], "half_extents": [100, 0.1, 100]}])");
+}
+
+TEST(WorldCollisionEvents, OnCollisionStickHoldsSnowWhereItLandsOnTheGroundPlane) {
+  snow_sticks_on(R"("planes": [{"point": [0, 0, 0], "normal": [0, 1, 0]}])");
 }
 
 std::vector<CollisionEvent> rainy_collisions(int threads) {
