@@ -102,18 +102,23 @@ unsigned collide_kernel(const Plane& plane, std::size_t n, const std::uint32_t* 
 
 // Static friction, after the response: a resting contact that friction brought to a
 // standstill (its response is exactly zero, since a resting contact does not bounce) goes
-// back to where the step began instead of keeping the a dt^2 the step moved it.
+// back to where the step began instead of keeping the a dt^2 the step moved it, with v = +0
+// (the response's zeros carry the signs of the forces that made them: a held particle's state
+// should not).
 void hold_kernel(std::size_t n, const std::uint32_t* __restrict contact, float* __restrict x, float* __restrict y,
-                 float* __restrict z, const float* __restrict vx, const float* __restrict vy,
-                 const float* __restrict vz, const float* __restrict x0, const float* __restrict y0,
-                 const float* __restrict z0) noexcept {
+                 float* __restrict z, float* __restrict vx, float* __restrict vy, float* __restrict vz,
+                 const float* __restrict x0, const float* __restrict y0, const float* __restrict z0) noexcept {
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t still = ((vx[i] == 0.0f) & (vy[i] == 0.0f) & (vz[i] == 0.0f)) ? 1u : 0u;
+    const float vxi = vx[i], vyi = vy[i], vzi = vz[i];
+    const std::uint32_t still = ((vxi == 0.0f) & (vyi == 0.0f) & (vzi == 0.0f)) ? 1u : 0u;
     const std::uint32_t held = still & ((contact[i] & kResting) != 0 ? 1u : 0u);
     const float sx = x0[i], sy = y0[i], sz = z0[i], xi = x[i], yi = y[i], zi = z[i];
     x[i] = held ? sx : xi;
     y[i] = held ? sy : yi;
     z[i] = held ? sz : zi;
+    vx[i] = held ? 0.0f : vxi;
+    vy[i] = held ? 0.0f : vyi;
+    vz[i] = held ? 0.0f : vzi;
   }
 }
 

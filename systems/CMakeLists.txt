@@ -9,6 +9,7 @@ target_sources(plume_engine PRIVATE
   mechanical_energy.cpp
   interaction_step.cpp
   numerical_guard.cpp
+  particle_rest.cpp
   particle_system.cpp
   contact_log.cpp
   spring_implicit_euler.cpp

@@ -3,6 +3,7 @@
 // (separation, flocking), springs that couple particles, planes and other colliders
 // (core/colliders/) to collide with, and how particles look as they age (for pools that
 // keep ages).
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct ParticleModel {
   // A liquid: the particles are its SPH particles, and the fluid's method steps them instead of
   // the integrator (systems/fluid/sph_fluid.hpp), under its gravity and the planes.
   std::optional<FluidParameters> fluid;
+  // Steps between checks of the tiles at rest on a rough plane, which skip the fields and the
+  // integrator in between (systems/particle_rest.hpp); 0: none rests, every tile steps.
+  std::uint32_t rest_check_every = 0;
 };
 
 }  // namespace plume

@@ -13,6 +13,7 @@
 #include "systems/particle_euler.hpp"
 #include "systems/particle_implicit_euler.hpp"
 #include "systems/particle_ode.hpp"
+#include "systems/particle_rest.hpp"
 #include "systems/phase_timer.hpp"
 #include "systems/fluid/sph_fluid.hpp"
 #include "systems/interaction_step.hpp"
@@ -25,6 +26,9 @@ namespace {
 // A chunk is stepped a tile at a time, so that what one pass of the step leaves for the next
 // (state, inverse mass, mass, contacts, forces: 13 KiB for Euler) stays in L1 between passes.
 constexpr std::size_t kTile = 256;
+
+// The planes a tile may rest on: the first few of a model's (an effect's ground and a scene's).
+constexpr std::size_t kMostRestPlanes = 8;
 
 void check_look(const AttributesOverLife& look, const ParticlePool& pool) {
   if (look.flicker.amount > 0.0f && look.alpha.empty()) {
@@ -63,8 +67,13 @@ struct ParticleSystem::Scratch {
   // whole of it, for their step segments.
   AlignedBuffer<float> start_x, start_y, start_z, start_vx, start_vy, start_vz;
   std::vector<AlignedBuffer<std::uint32_t>> contact;  // one column per plane
+  // A tile's awake particles when some rest (systems/particle_rest.hpp): their indices, and
+  // their state packed.
+  AlignedBuffer<std::uint32_t> awake;
+  AlignedBuffer<float> awake_x, awake_y, awake_z, awake_vx, awake_vy, awake_vz, awake_inverse_mass, awake_age;
   SolverWorkspace<ColumnState<float>> workspace;
   StepTimings timings;  // this thread's share of the step's phases
+  std::uint64_t rested = 0;  // this thread's particles that rested this step
 
   // At least a whole chunk: the first chunk a scratch meets may be a short one (a pool's
   // last, or a young pool), and growing later would allocate in the middle of a run.
@@ -72,9 +81,11 @@ struct ParticleSystem::Scratch {
     if (mass.capacity() < n) {
       const std::size_t size = std::max(n, kChunk);
       for (auto* buffer : {&mass, &fx, &fy, &fz, &normalised_age, &start_x, &start_y, &start_z, &start_vx, &start_vy,
-                           &start_vz}) {
+                           &start_vz, &awake_x, &awake_y, &awake_z, &awake_vx, &awake_vy, &awake_vz,
+                           &awake_inverse_mass, &awake_age}) {
         buffer->reset(size);
       }
+      awake.reset(size);
       contact.clear();
     }
     while (contact.size() < planes) contact.emplace_back(mass.capacity());
@@ -99,9 +110,10 @@ ParticleSystem& ParticleSystem::operator=(ParticleSystem&&) noexcept = default;
 
 int ParticleSystem::last_solver_iterations() const noexcept { return implicit_ ? implicit_->last_iterations() : 0; }
 
-void ParticleSystem::restore_clock(double time, std::uint64_t particle_steps) noexcept {
+void ParticleSystem::restore_clock(double time, std::uint64_t particle_steps, std::uint64_t steps) noexcept {
   time_ = time;
   particle_steps_ = particle_steps;
+  steps_ = steps;
 }
 
 std::span<const double> ParticleSystem::implicit_warm_start() const noexcept {
@@ -139,11 +151,13 @@ void ParticleSystem::keep_deaths(bool keep) {
   if (keep) deaths_.reserve(pool_.capacity());
 }
 
-// A run of particles: its first index in the pool, its state and its inverse masses.
+// A run of particles: its first index in the pool, its state, its inverse masses and its
+// ages (null for a pool without).
 struct ParticleSystem::Run {
   std::size_t begin;
   ParticleSpan particles;
   const float* inverse_mass;
+  const float* age;
 };
 
 template <class Executor>
@@ -157,12 +171,78 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
                              pool_.column(Attribute::pz), pool_.column(Attribute::vx),
                              pool_.column(Attribute::vy), pool_.column(Attribute::vz)}
                     .subspan(begin, n),
-                pool_.column(Attribute::inverse_mass) + begin};
+                pool_.column(Attribute::inverse_mass) + begin,
+                pool_.has(Attribute::age) ? pool_.column(Attribute::age) + begin : nullptr};
   // Classifying contacts counts as collision work, as the projection after the step does.
   timed(sink(s.timings.collide), [&] { classify<Executor>(run, s); });
-  integrate<Executor>(method, h, run, s);
-  timed(sink(s.timings.collide), [&] { collide<Executor>(run, s); });
+  const std::size_t awake = may_rest(method, run) ? list_awake(run, s) : run.particles.n;
+  if (awake == run.particles.n) {
+    integrate<Executor>(method, h, run, s);
+    timed(sink(s.timings.collide), [&] { collide<Executor>(run, s); });
+  } else {
+    s.rested += run.particles.n - awake;
+    if (awake > 0) step_awake(method, h, run, awake, s);
+  }
   timed(sink(s.timings.age), [&] { age<Executor>(h, run, s); });
+}
+
+// Particles at rest on a rough plane keep their state between their tile's checks
+// (systems/particle_rest.hpp): only under the Euler methods, tiles of the chunked path, and
+// without colliders or kept contacts (whose work the rule does not cover).
+bool ParticleSystem::may_rest(Integrator method, const Run& run) const noexcept {
+  const std::uint32_t every = model_.rest_check_every;
+  if (every == 0 || !model_.springs.empty() || !model_.colliders.empty() || contacts_) return false;
+  if (method != Integrator::euler && method != Integrator::symplectic_euler) return false;
+  return !rest_checked(steps_, run.begin, kTile, every);
+}
+
+std::size_t ParticleSystem::list_awake(const Run& run, Scratch& s) const noexcept {
+  const std::uint32_t* contact[kMostRestPlanes];
+  const std::size_t planes = std::min(model_.planes.size(), kMostRestPlanes);
+  for (std::size_t p = 0; p < planes; ++p) contact[p] = s.contact[p].data();
+  return plume::list_awake(run.particles, std::span(model_.planes).first(planes), std::span(contact, planes),
+                           s.awake.data());
+}
+
+// The awake particles of a tile, packed: their state into the scratch's own columns, what
+// classify left for them moved to the front of its buffers (in place: the list only ever
+// reads at or after where it writes), stepped as a run of their own, and put back.
+void ParticleSystem::step_awake(Integrator method, double h, const Run& run, std::size_t awake, Scratch& s) {
+  const std::uint32_t* index = s.awake.data();
+  const ParticleSpan& from = run.particles;
+  const std::size_t planes = model_.planes.size();
+  for (std::size_t k = 0; k < awake; ++k) {
+    const std::uint32_t i = index[k];
+    s.awake_x[k] = from.x[i];
+    s.awake_y[k] = from.y[i];
+    s.awake_z[k] = from.z[i];
+    s.awake_vx[k] = from.vx[i];
+    s.awake_vy[k] = from.vy[i];
+    s.awake_vz[k] = from.vz[i];
+    s.awake_inverse_mass[k] = run.inverse_mass[i];
+    if (run.age != nullptr) s.awake_age[k] = run.age[i];
+    s.mass[k] = s.mass[i];
+    s.start_x[k] = s.start_x[i];
+    s.start_y[k] = s.start_y[i];
+    s.start_z[k] = s.start_z[i];
+    for (std::size_t p = 0; p < planes; ++p) s.contact[p][k] = s.contact[p][i];
+  }
+  const Run packed{run.begin,
+                   {awake, s.awake_x.data(), s.awake_y.data(), s.awake_z.data(), s.awake_vx.data(),
+                    s.awake_vy.data(), s.awake_vz.data()},
+                   s.awake_inverse_mass.data(),
+                   run.age != nullptr ? s.awake_age.data() : nullptr};
+  integrate<SerialExecutor>(method, h, packed, s);
+  timed(sink(s.timings.collide), [&] { collide<SerialExecutor>(packed, s); });
+  for (std::size_t k = 0; k < awake; ++k) {
+    const std::uint32_t i = index[k];
+    from.x[i] = s.awake_x[k];
+    from.y[i] = s.awake_y[k];
+    from.z[i] = s.awake_z[k];
+    from.vx[i] = s.awake_vx[k];
+    from.vy[i] = s.awake_vy[k];
+    from.vz[i] = s.awake_vz[k];
+  }
 }
 
 // Before the step: the masses the fields scale by (0 for pinned particles), and where each
@@ -215,7 +295,7 @@ void ParticleSystem::integrate(Integrator method, double h, const Run& run, Scra
   ParticleOde<Executor> ode(model_, run.particles, run.inverse_mass,
                             ForceScratch{s.mass.data(),
                                          {s.fx.data(), s.fy.data(), s.fz.data()},
-                                         pool_.has(Attribute::age) ? pool_.column(Attribute::age) + run.begin : nullptr,
+                                         run.age,
                                          sink(s.timings.forces)},
                             time_);
   timed(seconds, [&] {
@@ -330,6 +410,10 @@ void ParticleSystem::step(Integrator method, double h) {
   // Drains, and impacts that kill, kill particles of pools that do not age, too.
   const bool kills = model_.colliders.kills() || (contacts_ && contacts_->reaction().kill);
   if (pool_.has(Attribute::age) || kills) timed(sink(timings_.compact), [&] { compact(); });
+  for (Scratch& scratch : chunk_scratch_->per_thread) {
+    rested_particle_steps_ += scratch.rested;
+    scratch.rested = 0;
+  }
   if (measuring_) {
     for (Scratch& scratch : chunk_scratch_->per_thread) {
       timings_ += scratch.timings;
@@ -339,6 +423,7 @@ void ParticleSystem::step(Integrator method, double h) {
     pool_scratch_->timings = {};
   }
   particle_steps_ += n;
+  ++steps_;
   time_ += h;
 }
 

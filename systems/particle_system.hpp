@@ -117,9 +117,13 @@ class ParticleSystem {
   [[nodiscard]] SpringHistory& spring_history() noexcept { return spring_history_; }
   [[nodiscard]] const SpringHistory& spring_history() const noexcept { return spring_history_; }
 
-  // What a checkpoint keeps beyond the pool: the clock and work count, and the implicit
+  // What a checkpoint keeps beyond the pool: the clock, work and step counts, and the implicit
   // solver's warm start on springs (empty until its first step).
-  void restore_clock(double time, std::uint64_t particle_steps) noexcept;
+  void restore_clock(double time, std::uint64_t particle_steps, std::uint64_t steps) noexcept;
+  // Steps taken: which tiles at rest are checked this step (systems/particle_rest.hpp).
+  [[nodiscard]] std::uint64_t steps() const noexcept { return steps_; }
+  // Particles that rested instead of stepping, summed over this system's steps.
+  [[nodiscard]] std::uint64_t rested_particle_steps() const noexcept { return rested_particle_steps_; }
   [[nodiscard]] std::span<const double> implicit_warm_start() const noexcept;
   // Takes `dv` as the implicit solver's warm start for the pool as it is now; false when it
   // does not fit the pool's free particles.
@@ -139,6 +143,11 @@ class ParticleSystem {
   // The integrator's step; it times itself (the force evaluations inside time themselves).
   template <class Executor>
   void integrate(Integrator method, double h, const Run& run, Scratch& scratch);
+  // Whether the range's particles at rest skip integrate and collide this step, which of
+  // them do not (into scratch.awake; returns how many), and the step of those alone.
+  [[nodiscard]] bool may_rest(Integrator method, const Run& run) const noexcept;
+  std::size_t list_awake(const Run& run, Scratch& scratch) const noexcept;
+  void step_awake(Integrator method, double h, const Run& run, std::size_t awake, Scratch& scratch);
   // The post-step projection out of the planes.
   template <class Executor>
   void collide(const Run& run, Scratch& scratch);
@@ -165,6 +174,8 @@ class ParticleSystem {
   bool measuring_ = false;
   StepTimings timings_;
   std::uint64_t particle_steps_ = 0;
+  std::uint64_t steps_ = 0;
+  std::uint64_t rested_particle_steps_ = 0;
 };
 
 }  // namespace plume

@@ -22,7 +22,8 @@
 namespace plume {
 
 // 2: colliders' placements since the last step (World::move_collider) are kept.
-inline constexpr std::uint32_t kCheckpointVersion = 2;
+// 3: each system's step count, which says when its tiles at rest are checked.
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 inline constexpr std::size_t kCheckpointHeaderBytes = 40;
 
 // The file's bytes: the header for `payload` and `fingerprint`, then the payload.

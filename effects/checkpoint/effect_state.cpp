@@ -36,6 +36,7 @@ void restore_history(SpringHistory& history, std::size_t capacity, ByteReader& i
 void save_system(const ParticleSystem& system, ByteWriter& out) {
   out.f64(system.time());
   out.u64(system.particle_steps());
+  out.u64(system.steps());
   save_pool(system.pool(), out);
   const std::span<const double> warm = system.implicit_warm_start();
   out.u64(warm.size());
@@ -47,7 +48,8 @@ void save_system(const ParticleSystem& system, ByteWriter& out) {
 void restore_system(ParticleSystem& system, ByteReader& in) {
   const double time = in.f64();
   const std::uint64_t particle_steps = in.u64();
-  system.restore_clock(time, particle_steps);
+  const std::uint64_t steps = in.u64();
+  system.restore_clock(time, particle_steps, steps);
   restore_pool(system.pool(), in);
   std::vector<double> warm(in.count(8));
   in.doubles(warm);

@@ -11,6 +11,13 @@ namespace {
 
 using P = EmitterEffectParameters;
 
+// Steps between checks of the particles at rest: at most a second's worth at 1 kHz.
+std::uint32_t rest_check_steps(const JsonNode& node) {
+  const std::uint64_t n = node.unsigned_integer();
+  if (n > 1000) node.fail("expected 0 (no resting) to 1000 steps between checks, got " + node.describe());
+  return static_cast<std::uint32_t>(n);
+}
+
 constexpr std::array kParameters = {
     parameter<&P::rate, &JsonNode::non_negative_number>("rate", "particles per second, spawned continuously"),
     parameter<&P::bursts, bursts>("bursts", "extra particles at once: [{\"time\": s after start, \"count\": n}]"),
@@ -44,6 +51,8 @@ constexpr std::array kParameters = {
     parameter<&P::on_collision, on_collision>(
         "on_collision", "on an impact on a collider or plane: {\"kill\", \"stick\", \"count\" children into layer \"spawn\", ...} (README: Collision events)"),
     parameter<&P::max_particles, particle_budget>("max_particles", "pool cap; spawns beyond it are dropped and counted"),
+    parameter<&P::rest_check, rest_check_steps>(
+        "rest_check", "steps between checks of particles lying still on the ground, which rest between them; 0: none rest"),
     parameter<&P::blend, blend_mode>("blend", "how the renderer blends: additive or alpha"),
     parameter<&P::stretch, &JsonNode::non_negative_real>("stretch", "sprites drawn as streaks along the velocity over the path of this many s; 0 round"),
     parameter<&P::sprite, sprite_shape>("sprite", "sprite texture: round, puff (noisy smoke) or flame (a flickering flipbook)"),
@@ -82,6 +91,7 @@ LayerBlueprint emitter_effect_layer(std::string_view preset, const EmitterEffect
     model.planes.push_back(ground);
   }
   model.colliders = ColliderSet({context.shared_colliders.begin(), context.shared_colliders.end()});
+  model.rest_check_every = p.rest_check;
   model.look.colour = p.colour_over_life;
   model.look.alpha = p.alpha_over_life;
   // Flicker scales an alpha curve; without one, the birth alpha is the curve.

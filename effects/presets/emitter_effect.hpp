@@ -70,6 +70,9 @@ struct EmitterEffectParameters {
   std::optional<OnCollision> on_collision;  // impacts on colliders and planes: kill, stick, splash
   // Budget and blending.
   std::uint64_t max_particles = 10000;
+  // Steps between checks of particles lying still on the ground, which skip the fields and the
+  // integrator in between (systems/particle_rest.hpp); 0: every particle steps every step.
+  std::uint32_t rest_check = 0;
   BlendMode blend = BlendMode::alpha;
   float stretch = 0.0f;
   SpriteShape sprite = SpriteShape::round;

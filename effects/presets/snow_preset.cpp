@@ -24,6 +24,7 @@ EmitterEffectParameters snow_defaults() {
   p.ground = 0.0f;
   p.ground_restitution = 0.0f;
   p.ground_friction = 4.0f;
+  p.rest_check = 8;
   p.max_particles = 20000;
   p.blend = BlendMode::alpha;
   return p;

@@ -13,6 +13,7 @@
 //   gravity [0, -9.81, 0], drag 8 (a terminal fall of ~1.2 m/s), wind [0.5, 0, 0.2],
 //   gust_amplitude 0.5, gust_frequency 0.2 Hz, lift 0, turbulence 0.15 m/s,
 //   turbulence_scale 2 m, ground 0 m, ground_restitution 0, ground_friction 4,
+//   rest_check 8 (flakes lying on the ground skip the fields, checked every 8th step),
 //   max_particles 20000, blend alpha.
 #include "effects/presets/emitter_effect.hpp"
 

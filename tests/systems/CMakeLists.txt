@@ -4,6 +4,7 @@ plume_test_binary(plume_systems_tests
   particle_system_collider_test.cpp
   particle_system_contact_events_test.cpp
   particle_system_dynamics_test.cpp
+  particle_rest_test.cpp
   life_curve_test.cpp
   life_cycle_test.cpp
   spring_mesh_generators_test.cpp

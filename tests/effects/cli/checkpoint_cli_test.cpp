@@ -138,7 +138,7 @@ TEST_F(CheckpointCli, BrokenNewerAndForeignCheckpointsAreRefused) {
 
   std::ofstream(work("newer.ckpt"), std::ios::binary) << good;
   change_byte("newer.ckpt", 8, [](unsigned char b) -> unsigned char { return static_cast<unsigned char>(b + 1); });
-  refused("newer.ckpt", kSmoke, "format version 3 is newer than this Plume reads (2)");
+  refused("newer.ckpt", kSmoke, "format version 4 is newer than this Plume reads (3)");
 
   std::ofstream(work("other.txt"), std::ios::binary) << "step,time,effect\n";
   refused("other.txt", kSmoke, "not a Plume checkpoint");

@@ -1,0 +1,32 @@
+#include "systems/particle_rest.hpp"
+
+#include <algorithm>
+
+namespace plume {
+
+std::size_t list_awake(const ParticleSpan& tile, std::span<const Plane> planes,
+                       std::span<const std::uint32_t* const> contact, std::uint32_t* awake) noexcept {
+  constexpr std::uint32_t kOnIt = kInFront | kResting;
+  // First whether each particle rests, in `awake` itself, in loops without branches that the
+  // compiler vectorises: lying on some rough plane, and still.
+  std::uint32_t* const rests = awake;
+  std::fill(rests, rests + tile.n, 0u);
+  for (std::size_t p = 0; p < planes.size(); ++p) {
+    if (!(planes[p].friction > 0.0f)) continue;
+    const std::uint32_t* c = contact[p];
+    for (std::size_t i = 0; i < tile.n; ++i) rests[i] |= (c[i] & kOnIt) == kOnIt ? 1u : 0u;
+  }
+  for (std::size_t i = 0; i < tile.n; ++i) {
+    rests[i] &= ((tile.vx[i] == 0.0f) & (tile.vy[i] == 0.0f) & (tile.vz[i] == 0.0f)) ? 1u : 0u;
+  }
+  // Then the awake ones listed over it, in place: entry i is read before any write reaches it.
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < tile.n; ++i) {
+    const std::uint32_t resting = rests[i];
+    awake[count] = static_cast<std::uint32_t>(i);
+    count += 1 - resting;
+  }
+  return count;
+}
+
+}  // namespace plume

@@ -1,0 +1,101 @@
+// Particles at rest (systems/particle_rest.hpp): tiles lying still on a rough plane skip the
+// fields and the integrator between checks. Where friction holds them at every check the state
+// is bit for bit that of a run in which every particle steps; where a gust slides them, they
+// start at most check_every - 1 steps late, and lie at most that many steps' travel behind.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "core/pool_hash.hpp"
+#include "systems/particle_system.hpp"
+
+namespace plume {
+namespace {
+
+tbb::global_control allow_oversubscription(tbb::global_control::max_allowed_parallelism, 8);
+
+constexpr double kStep = 1.0 / 240.0;
+constexpr std::uint32_t kCheck = 8;
+
+// 4096 flakes on a 64 x 64 lattice 0.1 m apart, falling from `height` to 4 x `height` onto
+// a rough ground (friction mu) under gravity, a wind w (1 + A sin 2 pi f t) carried by drag
+// coefficient 8, and, with `eddies`, curl noise of 1.2 m/s^2 (the snow preset's).
+ParticleSystem flakes(float height, float mu, const Vec3f& wind, float gust, float gust_frequency, bool eddies,
+                      std::uint32_t check_every) {
+  ParticleModel model;
+  model.forces = {Gravity{{0.0f, -9.81f, 0.0f}}, Wind{wind, 8.0f, gust, gust_frequency}};
+  if (eddies) model.forces.push_back(CurlNoise{1.2f, 2.0f, wind, 5});
+  Plane ground;
+  ground.restitution = 0.0f;
+  ground.friction = mu;
+  model.planes = {ground};
+  model.rest_check_every = check_every;
+  ParticleSystem system({4096, {}}, std::move(model));
+  system.pool().spawn(4096);
+  ParticlePool& pool = system.pool();
+  for (std::size_t i = 0; i < 4096; ++i) {
+    pool.column(Attribute::px)[i] = 0.1f * static_cast<float>(i % 64);
+    pool.column(Attribute::py)[i] = height * (1.0f + 3.0f * static_cast<float>((i * 37) % 101) / 100.0f);
+    pool.column(Attribute::pz)[i] = 0.1f * static_cast<float>(i / 64);
+    pool.column(Attribute::inverse_mass)[i] = 1.0f;
+  }
+  return system;
+}
+
+std::uint64_t hash_of(const ParticleSystem& system) {
+  StateHash hash;
+  hash_pool(system.pool(), hash);
+  return hash.value();
+}
+
+TEST(ParticleRest, SnowHeldByFrictionRestsAndEndsBitForBitAsIfEveryFlakeStepped) {
+  // The snow preset's ground (mu 4) under its breeze with gusts and eddies: friction holds
+  // every flake that has landed, so resting changes nothing but the work.
+  for (const int threads : {1, 2, 7}) {
+    ParticleSystem stepping = flakes(0.2f, 4.0f, {0.5f, 0.0f, 0.2f}, 0.5f, 0.2f, true, 0);
+    ParticleSystem resting = flakes(0.2f, 4.0f, {0.5f, 0.0f, 0.2f}, 0.5f, 0.2f, true, kCheck);
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      for (int s = 0; s < 720; ++s) {
+        stepping.step(Integrator::symplectic_euler, kStep);
+        resting.step(Integrator::symplectic_euler, kStep);
+      }
+    });
+    EXPECT_EQ(hash_of(resting), hash_of(stepping)) << threads << " threads";
+    EXPECT_EQ(stepping.rested_particle_steps(), 0u);
+    // Landed within a second, the flakes rest about seven steps in eight of the last two.
+    EXPECT_GT(resting.rested_particle_steps(), 4096u * 400u) << threads << " threads";
+  }
+}
+
+TEST(ParticleRest, AGustThatSlidesTheFlakesWakesThemAtMostCheckEveryStepsLate) {
+  // Dropped from 1 to 4 mm onto ground with friction 0.5, which holds up to 4.9 m/s^2 along
+  // it. The wind's pull, 8 x 0.4 m/s (1 + sin(pi t / 2)), passes that from 0.36 s to 1.64 s:
+  // the flakes, landed and still well before, slide, and friction stops them again after.
+  ParticleSystem stepping = flakes(0.001f, 0.5f, {0.4f, 0.0f, 0.0f}, 1.0f, 0.25f, false, 0);
+  ParticleSystem resting = flakes(0.001f, 0.5f, {0.4f, 0.0f, 0.0f}, 1.0f, 0.25f, false, kCheck);
+  float fastest = 0.0f, furthest_apart = 0.0f, slid = 0.0f;
+  for (int s = 0; s < 480; ++s) {
+    stepping.step(Integrator::symplectic_euler, kStep);
+    resting.step(Integrator::symplectic_euler, kStep);
+    const ParticlePool &a = stepping.pool(), &b = resting.pool();
+    for (std::size_t i = 0; i < a.alive(); ++i) {
+      fastest = std::max(fastest, std::abs(a.column(Attribute::vx)[i]));
+      furthest_apart = std::max(furthest_apart, std::abs(a.column(Attribute::px)[i] - b.column(Attribute::px)[i]));
+      slid = std::max(slid, a.column(Attribute::px)[i] - 0.1f * static_cast<float>(i % 64));
+    }
+  }
+  EXPECT_GT(slid, 0.05f) << "the gust slid the flakes";
+  EXPECT_GT(resting.rested_particle_steps(), 4096u * 100u) << "and they rested before and after it";
+  // A late start of at most kCheck - 1 steps leaves a flake at most that many steps' travel
+  // behind, at the fastest it slides.
+  EXPECT_GT(furthest_apart, 0.0f) << "resting made the start late";
+  EXPECT_LE(furthest_apart, static_cast<float>(kCheck - 1) * static_cast<float>(kStep) * fastest * 1.01f);
+}
+
+}  // namespace
+}  // namespace plume
