@@ -27,6 +27,17 @@ std::optional<Separation> spark_separation(const JsonNode& node) {
   return f;
 }
 
+// An "on_collision" for the sparks whose children's layer is not named like the fireworks' own:
+// the renderer's trails and the CSV dump ("show/sparks") tell an effect's layers apart by name.
+std::optional<OnCollision> spark_on_collision(const JsonNode& node) {
+  std::optional<OnCollision> reaction = on_collision(node);
+  if (reaction && (reaction->spawn == "rockets" || reaction->spawn == "sparks")) {
+    node.object().at("spawn").fail(
+        "expected a layer name other than the fireworks' own \"rockets\" and \"sparks\", got \"" + reaction->spawn + "\"");
+  }
+  return reaction;
+}
+
 }  // namespace
 
 nlohmann::ordered_json to_json_value(const std::optional<Separation>& f) {
@@ -61,6 +72,9 @@ constexpr std::array kParameters = {
     parameter<&P::spark_alpha_over_life, unit_life_curve>("spark_alpha_over_life", "a spark's opacity curve [[age, a], ...]"),
     parameter<&P::spark_separation, spark_separation>(
         "spark_separation", "{\"radius\": m, \"stiffness\": N}: sparks push apart closer than the radius; null for none"),
+    parameter<&P::spark_on_collision, spark_on_collision>(
+        "spark_on_collision", "on a spark's impact on a collider or plane: as on_collision, {\"kill\", \"stick\", "
+                              "\"count\" children into layer \"spawn\", ...}; null for none"),
     parameter<&P::gravity, &JsonNode::vec3>(
         "gravity", "acceleration g, m/s^2, on rockets and sparks; a gravity in the scene's forces replaces it"),
     parameter<&P::max_particles, particle_budget>("max_particles", "cap of each pool; spawns beyond it are dropped and counted"),
@@ -122,6 +136,8 @@ std::vector<LayerBlueprint> fireworks_layers(const FireworksParameters& p, const
   std::vector<LayerBlueprint> layers;
   layers.push_back(std::move(rocket_layer));
   layers.push_back(std::move(spark_layer));
+  // After both, so the children's layer comes third and the rockets' burst_target stays 1.
+  if (p.spark_on_collision) add_on_collision(layers, 1, *p.spark_on_collision, p.gravity, context);
   return layers;
 }
 

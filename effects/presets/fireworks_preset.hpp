@@ -3,7 +3,8 @@
 // lifetime) runs out, burst into a shell of sparks; the sparks inherit part of the rocket's
 // velocity, fall under gravity and drag, and fade out. Drawn additively. Two layers: the
 // rockets' pool keeps its deaths, and each death bursts into the sparks' pool
-// (emitters/death_burst.hpp). Parameters and their defaults:
+// (emitters/death_burst.hpp); a spark_on_collision that throws off children adds a third, theirs.
+// Parameters and their defaults:
 //   rate 1.5 rockets/s, bursts [] (extra rockets at once), lifetime [1.2, 1.6] s (the fuse),
 //   shape disc of radius 1 facing up (the pad), direction up, spread 12 deg,
 //   speed [18, 24] m/s, inherit 0,
@@ -15,7 +16,9 @@
 //   spark_alpha_over_life [[0, 1], [0.6, 0.8], [1, 0]], spark_stretch 0 s (round sparks),
 //   rocket_trail and spark_trail {"length": 0} (none),
 //   spark_separation none ({"radius": r, "stiffness": k}: separation between sparks,
-//   core/forces/separation.hpp), gravity [0, -9.81, 0], max_particles 50000 (per layer),
+//   core/forces/separation.hpp), spark_on_collision none (an "on_collision" object,
+//   effects/presets/on_collision.hpp: sparks hitting a scene plane or collider die, stick or
+//   throw off children), gravity [0, -9.81, 0], max_particles 50000 (per layer),
 //   blend additive.
 // Rockets and sparks have unit mass; drag is f = -k v.
 #include <cstdint>
@@ -29,6 +32,7 @@
 #include "core/forces/separation.hpp"
 #include "core/vec3.hpp"
 #include "effects/presets/layer_blueprint.hpp"
+#include "effects/presets/on_collision.hpp"
 #include "effects/presets/preset_parameter.hpp"
 #include "effects/scene/parameter_values.hpp"
 #include "effects/scene/trail_values.hpp"
@@ -60,6 +64,7 @@ struct FireworksParameters {
                                       {1.0f, 0.85f, 0.3f}, {0.9f, 0.4f, 1.0f},  {1.0f, 1.0f, 1.0f}};
   LifeCurve spark_alpha_over_life = LifeCurve().add_key(0.0f, {1.0f}).add_key(0.6f, {0.8f}).add_key(1.0f, {0.0f});
   std::optional<Separation> spark_separation;
+  std::optional<OnCollision> spark_on_collision;
   Vec3f gravity{0.0f, -9.81f, 0.0f};
   std::uint64_t max_particles = 50000;
   BlendMode blend = BlendMode::additive;
@@ -67,8 +72,10 @@ struct FireworksParameters {
 
 std::span<const PresetParameter<FireworksParameters>> fireworks_parameters();
 
-// Two layers, "rockets" (bursting on death into layer 1) and "sparks". The sparks' pool is
-// sized for every rocket that can die within a spark's lifetime (emitters/pool_capacity.hpp).
+// Two layers, "rockets" (bursting on death into layer 1) and "sparks", and for a
+// spark_on_collision with children a third, named by its "spawn", that sparks' impacts burst
+// into. The sparks' pool is sized for every rocket that can die within a spark's lifetime
+// (emitters/pool_capacity.hpp); the children's is the reaction's max_particles.
 std::vector<LayerBlueprint> fireworks_layers(const FireworksParameters& p, const BlueprintContext& context);
 
 }  // namespace plume

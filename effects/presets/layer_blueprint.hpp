@@ -2,7 +2,8 @@
 // One pool of a preset effect, as the preset describes it before anything is allocated: its
 // columns and capacity, what acts on it, and what fills it (an emitter, and the pool that
 // its deaths burst into). Fireworks have two layers, rockets bursting into sparks; smoke,
-// fire and snow one each.
+// fire and snow one each; an "on_collision" (fireworks: "spark_on_collision") with children
+// adds one for them.
 #include <cstddef>
 #include <optional>
 #include <span>

@@ -36,7 +36,7 @@ struct EffectStats {
   EffectStage stage = EffectStage::waiting;
   double time = 0.0;       // s: the effect's own clock (a paused effect's stops)
   Float3 emitter{};        // where its emitter is now
-  std::size_t layers = 0;  // pools: 1, or 2 for fireworks (rockets, sparks)
+  std::size_t layers = 0;  // pools: 1, or 2 for fireworks (rockets, sparks); +1 for on_collision children
   std::size_t alive = 0;   // live particles over its layers
   std::size_t peak_alive = 0;
   std::size_t capacity = 0;  // particles its allocated pools hold at most

@@ -147,6 +147,20 @@ TEST(PresetScenes, ParameterValuesAreChecked) {
             "show.json: /effects/0/spark_separation/radius: expected a positive number, got 0");
   EXPECT_EQ(effect_error(R"({"type": "fireworks", "spark_separation": {"radius": 0.1, "stifness": 2}})"),
             "show.json: /effects/0/spark_separation/stifness: unknown key (did you mean \"stiffness\"?)");
+  EXPECT_EQ(effect_error(R"({"type": "fireworks", "spark_on_collision": {"spread": 120}})"),
+            "show.json: /effects/0/spark_on_collision/spread: expected a spread in [0, 90] degrees about the surface "
+            "normal, got 120");
+  EXPECT_EQ(effect_error(R"({"type": "fireworks", "spark_on_collision": {"kill": true, "stick": true}})"),
+            "show.json: /effects/0/spark_on_collision/stick: a particle that is killed on impact cannot also stick: "
+            "give kill or stick");
+  EXPECT_EQ(effect_error(R"({"type": "fireworks", "spark_on_collision": {"spawn": "sparks", "count": 2}})"),
+            "show.json: /effects/0/spark_on_collision/spawn: expected a layer name other than the fireworks' own "
+            "\"rockets\" and \"sparks\", got \"sparks\"");
+  EXPECT_EQ(effect_error(R"({"type": "fireworks", "spark_on_collision": {"bounce": 1}})").rfind(
+                "show.json: /effects/0/spark_on_collision/bounce: unknown key", 0),
+            0u);
+  EXPECT_EQ(effect_error(R"({"type": "fireworks", "spark_on_collision": {"spawn": "embers", "count": 2}})"),
+            "no error");
   EXPECT_EQ(effect_error(R"({"type": "smoke", "bursts": [{"time": 1}]})"),
             "show.json: /effects/0/bursts/0: missing key \"count\"");
   EXPECT_EQ(effect_error(R"({"type": "smoke", "colour": [1, -1, 0]})"),

@@ -1,6 +1,7 @@
 // Each preset does what it is for, checked on its physics, not on snapshots: snow settles
 // and stays, smoke rises, fire burns out within its lifetime, a rocket bursts into exactly
-// its sparks, separated sparks settle apart, pools never exceed their capacity, and every preset is thread-count invariant.
+// its sparks, separated sparks settle apart, sparks with spark_on_collision die on the ground
+// and throw off embers, pools never exceed their capacity, and every preset is thread-count invariant.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
@@ -171,6 +172,92 @@ float settled_sparks_closest_pair(const std::string& separation) {
 TEST(EffectPresets, SparksWithSeparationSettleOnTheGroundAtLeastFourFifthsOfTheRadiusApart) {
   EXPECT_GE(settled_sparks_closest_pair(R"(, "spark_separation": {"radius": 0.15, "stiffness": 100})"), 0.8f * 0.15f);
   EXPECT_LT(settled_sparks_closest_pair(""), 0.8f * 0.15f);
+}
+
+// One shell of 100 sparks bursts 1 m over a ground plane at 2 to 3 m/s and no drag; the sparks
+// live 10 s, so every spark that goes is one that landed. `reaction` is the entry's
+// spark_on_collision, if any.
+World landing_shell(const std::string& reaction, int threads = 2) {
+  return world_of(R"({"type": "fireworks", "position": [0, 1, 0], "shape": {"type": "point"},
+                      "rate": 0, "bursts": [{"time": 0, "count": 1}], "lifetime": 0.05, "speed": [0, 0],
+                      "sparks": 100, "spark_speed": [2, 3], "spark_inherit": 0, "spark_lifetime": [10, 10],
+                      "spark_drag": 0)" + reaction + "}",
+                  threads, R"("planes": [{"point": [0, 0, 0], "normal": [0, 1, 0], "restitution": 0}],)");
+}
+
+std::size_t layer_count(const World& world) { return WorldAccess::impl(world).effects()[0].layers().size(); }
+
+TEST(EffectPresets, SparksOnCollisionDieOnTheGroundAndThrowEmbersOffItWithinTheCone) {
+  World world = landing_shell(R"(, "spark_on_collision": {"spawn": "embers", "count": 2, "kill": true,
+                                   "speed": [1, 2], "spread": 30, "lifetime": [0.05, 0.05]})");
+  ASSERT_EQ(layer_count(world), 3u);
+  EXPECT_EQ(WorldAccess::impl(world).effects()[0].layers()[2].blueprint.name, "embers");
+  // The rocket still bursts into the sparks' layer, and none has landed yet: the fastest,
+  // fired straight down, reaches the ground after about 0.2 s.
+  run(world, 0.1);
+  ASSERT_EQ(pool_of(world, 0, 1).alive(), 100u);
+  EXPECT_EQ(pool_of(world, 0, 2).alive(), 0u);
+  const float cos_spread = std::cos(30.0f * 3.14159265f / 180.0f);
+  std::size_t landed = 0;
+  for (int s = 0; s < 480; ++s) {
+    const std::size_t before = pool_of(world, 0, 1).alive();
+    world.step();
+    const ParticlePool& sparks = pool_of(world, 0, 1);
+    for (float y : sparks.live(Attribute::py)) ASSERT_GT(y, -1e-5f);
+    const std::size_t died = before - sparks.alive();
+    landed += died;
+    if (died == 0) continue;
+    // The embers spawned this step are the newest two per landing, not yet stepped: on the
+    // ground, flying off at 1 to 2 m/s within 30 degrees of the plane's normal.
+    const ParticlePool& embers = pool_of(world, 0, 2);
+    ASSERT_GE(embers.alive(), 2 * died);
+    const auto y = embers.live(Attribute::py), vx = embers.live(Attribute::vx), vy = embers.live(Attribute::vy),
+               vz = embers.live(Attribute::vz);
+    for (std::size_t i = embers.alive() - 2 * died; i < embers.alive(); ++i) {
+      EXPECT_NEAR(y[i], 0.0f, 1e-5f);
+      const float speed = std::hypot(vx[i], vy[i], vz[i]);
+      EXPECT_GE(speed, 1.0f - 1e-5f);
+      EXPECT_LE(speed, 2.0f + 1e-5f);
+      EXPECT_GE(vy[i] / speed, cos_spread - 1e-5f);
+    }
+  }
+  // Within 2 s every spark has landed and died; each threw off two embers.
+  EXPECT_EQ(landed, 100u);
+  EXPECT_EQ(pool_of(world, 0, 1).alive(), 0u);
+  EXPECT_EQ(world.slot_stats(0).spawned, 1u + 100u + 200u);
+}
+
+TEST(EffectPresets, WithoutSparkOnCollisionSparksLandAndStayWithNoThirdLayer) {
+  World world = landing_shell("");
+  EXPECT_EQ(layer_count(world), 2u);
+  run(world, 2.1);
+  const ParticlePool& sparks = pool_of(world, 0, 1);
+  ASSERT_EQ(sparks.alive(), 100u);
+  for (float y : sparks.live(Attribute::py)) EXPECT_NEAR(y, 0.0f, 1e-3f);  // landed, alive
+  EXPECT_EQ(world.slot_stats(0).spawned, 101u);
+  // A null spark_on_collision is none: the same particles, bit for bit.
+  World explicit_none = landing_shell(R"(, "spark_on_collision": null)");
+  EXPECT_EQ(layer_count(explicit_none), 2u);
+  run(explicit_none, 2.1);
+  EXPECT_EQ(explicit_none.state_hash(), world.state_hash());
+}
+
+// About twenty shells of 300 sparks over the ground, each spark landing throwing off three embers
+// that bounce about under gravity: thousands in each pool, so threads share the chunks.
+std::string fireworks_with_embers_state(int threads) {
+  World world = world_of(R"({"type": "fireworks", "position": [0, 1, 0], "rate": 20, "end": 1, "lifetime": [0.05, 0.1],
+                             "speed": [0, 1], "sparks": 300, "spark_speed": [2, 4], "spark_lifetime": [10, 10],
+                             "spark_on_collision": {"spawn": "embers", "count": 3, "kill": true, "speed": [0.5, 2],
+                                                    "spread": 60, "lifetime": [1, 2]}})",
+                         threads, R"("planes": [{"point": [0, 0, 0], "normal": [0, 1, 0], "restitution": 0.3}],)");
+  run(world, 1.0);
+  EXPECT_GT(pool_of(world, 0, 1).alive(), 2 * kChunk) << threads << " threads";
+  EXPECT_GT(pool_of(world, 0, 2).alive(), 2 * kChunk) << threads << " threads";
+  return world.state_hash();
+}
+
+TEST(EffectPresets, SparksOnCollisionGiveTheSameParticlesAtOneAndTwoThreads) {
+  EXPECT_EQ(fireworks_with_embers_state(2), fireworks_with_embers_state(1));
 }
 
 TEST(EffectPresets, APoolNeverExceedsItsCapacityAndCountsWhatItDropped) {
