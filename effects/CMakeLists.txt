@@ -30,6 +30,7 @@ target_sources(plume_engine PRIVATE
   scene/text_file.cpp
   scene/trail_values.cpp
   world/camera_view.cpp
+  world/collider_mesh.cpp
   world/effect.cpp
   world/effect_rules.cpp
   world/fault_policy.cpp

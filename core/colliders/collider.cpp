@@ -1,5 +1,7 @@
 #include "core/colliders/collider.hpp"
 
+#include <Eigen/Geometry>
+
 namespace plume {
 namespace {
 
@@ -80,6 +82,16 @@ void move_shape(ColliderShape& shape, const Vec3f& to, const Eigen::Matrix3f& tu
     }
   };
   std::visit(Move{to, turn}, shape);
+}
+
+Eigen::Matrix3f turn_over(const Vec3f& angular_velocity, float h) noexcept {
+  const float angle = angular_velocity.norm() * h;
+  if (!(angle > 0.0f)) return Eigen::Matrix3f::Identity();
+  return Eigen::AngleAxisf(angle, angular_velocity.normalized()).toRotationMatrix();
+}
+
+void move_kinematically(Collider& c, float h) noexcept {
+  if (c.moves()) move_shape(c.shape, centre(c.shape) + c.velocity * h, turn_over(c.angular_velocity, h));
 }
 
 }  // namespace plume

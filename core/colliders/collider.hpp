@@ -46,5 +46,10 @@ struct Collider {
 // Places the shape's centre at `to` and turns it by `turn` about its centre (boxes and
 // capsules and level sets turn; spheres and height fields only move).
 void move_shape(ColliderShape& shape, const Vec3f& to, const Eigen::Matrix3f& turn) noexcept;
+// The turn w h over a step: about w's axis by |w| h.
+[[nodiscard]] Eigen::Matrix3f turn_over(const Vec3f& angular_velocity, float h) noexcept;
+// A kinematic collider's motion over a step of h seconds: x += v h, turned by w h about its
+// centre. Every copy of a collider moved by this, step for step, stands in the same place.
+void move_kinematically(Collider& collider, float h) noexcept;
 
 }  // namespace plume

@@ -1,21 +1,10 @@
 #include "core/colliders/collider_set.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 
 #include "core/colliders/collider_contact.hpp"
 
 namespace plume {
-namespace {
-
-// The turn w h over a step: about w's axis by |w| h.
-Eigen::Matrix3f turn_over(const Vec3f& angular_velocity, float h) {
-  const float angle = angular_velocity.norm() * h;
-  if (!(angle > 0.0f)) return Eigen::Matrix3f::Identity();
-  return Eigen::AngleAxisf(angle, angular_velocity.normalized()).toRotationMatrix();
-}
-
-}  // namespace
 
 ColliderSet::ColliderSet(std::vector<Collider> colliders) {
   for (Collider& c : colliders) add(std::move(c));
@@ -56,7 +45,7 @@ void ColliderSet::advance(float h) {
   for (std::size_t i = 0; i < colliders_.size(); ++i) {
     Collider& c = colliders_[i];
     const Vec3f step = c.velocity * h;
-    if (c.moves()) move_shape(c.shape, centre(c.shape) + step, turn_over(c.angular_velocity, h));
+    move_kinematically(c, h);
     // A placement since the last step is part of this one's motion.
     displacement_[i] = placed_[i] + step;
     placed_[i] = Vec3f::Zero();

@@ -3,6 +3,7 @@
 
 #include "effects/checkpoint/checkpoint_access.hpp"
 #include "effects/checkpoint/checkpoint_error.hpp"
+#include "effects/checkpoint/collider_poses.hpp"
 #include "effects/world/world_impl.hpp"
 
 namespace plume {
@@ -13,6 +14,7 @@ void CheckpointAccess::save(const WorldImpl& w, ByteWriter& out) {
   out.f64(w.pending_);
   out.f64(w.dropped_);
   out.u64(w.events_dropped_);
+  save_scene_collider_poses(w.colliders_, w.collider_turns_, out);
   out.u64(w.templates_.size());
   for (const WorldImpl::Template& t : w.templates_) {
     out.text(t.name);
@@ -35,6 +37,8 @@ void CheckpointAccess::restore(WorldImpl& w, ByteReader& in) {
   w.pending_ = in.f64();
   w.dropped_ = in.f64();
   w.events_dropped_ = in.u64();
+  // Before the instances are built again: they take the scene's colliders as they are now.
+  restore_scene_collider_poses(w.colliders_, w.collider_turns_, in);
   // The triggered effects' instances, built in the order they were first triggered, so that
   // their slots fall where they were (an effect the host prepared with a description of its
   // own must be prepared again before the restore).
@@ -64,6 +68,10 @@ void CheckpointAccess::restore(WorldImpl& w, ByteReader& in) {
     restore(w.effects_[s], in);
   }
   if (in.left() != 0) throw CheckpointError("state left over after the last effect: not this scene's state");
+  // Layers that do not step stand where the scene's copy is (their blueprints are not kept).
+  for (std::size_t i = 0; i < w.colliders_.size(); ++i) {
+    for (Effect& effect : w.effects_) effect.follow_collider(i, w.colliders_[i]);
+  }
   // Events were read after the step that made them; the restored world starts with none.
   w.events_.clear();
   w.events_seen_ = 0;

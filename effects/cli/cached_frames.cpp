@@ -13,7 +13,12 @@ namespace plume::cli {
 namespace fs = std::filesystem;
 
 CachedFrames::CachedFrames(const World& world, fs::path folder, std::uint64_t fingerprint)
-    : folder_(std::move(folder)), fingerprint_(fingerprint) {
+    : folder_(std::move(folder)),
+      fingerprint_(fingerprint),
+      scene_colliders_(WorldAccess::impl(world).scene_colliders().begin(),
+                       WorldAccess::impl(world).scene_colliders().end()),
+      colliders_(scene_colliders_),
+      step_seconds_(static_cast<float>(world.dt())) {
   // The World's effects in slot order, each name once (as the cache writer files them).
   for (const Effect& effect : WorldAccess::impl(world).effects()) {
     if (std::any_of(effects_.begin(), effects_.end(), [&](const EffectStyle& e) { return e.name == effect.name(); })) {
@@ -131,6 +136,20 @@ std::span<const ParticleView> CachedFrames::at_step(std::uint64_t step) {
     }
   }
   return views_;
+}
+
+// Frames are read in order, so the colliders move on from the last frame's step; a step
+// before it starts again from the scene's.
+std::span<const ColliderView> CachedFrames::colliders_at_step(std::uint64_t step) {
+  if (step < colliders_step_) {
+    colliders_ = scene_colliders_;
+    colliders_step_ = 0;
+  }
+  for (; colliders_step_ < step; ++colliders_step_) {
+    for (Collider& c : colliders_) move_kinematically(c, step_seconds_);
+  }
+  collider_views_.update(colliders_);
+  return collider_views_.views();
 }
 
 }  // namespace plume::cli

@@ -24,6 +24,7 @@
 #include "core/particle_pool.hpp"
 #include "effects/cache/cache_frame.hpp"
 #include "effects/presets/layer_blueprint.hpp"
+#include "effects/world/collider_mesh.hpp"
 
 namespace plume::cli {
 
@@ -45,6 +46,9 @@ class CachedFrames {
   // The layers as the World showed them after `step` steps (a multiple of steps_apart()),
   // valid until the next call. Throws CacheError.
   std::span<const ParticleView> at_step(std::uint64_t step);
+  // The scene's colliders as the World showed them after `step` steps: each kinematic one
+  // moved that many steps, as the World moves its own copy; valid until the next call.
+  std::span<const ColliderView> colliders_at_step(std::uint64_t step);
 
  private:
   // What the scene says of one layer of one effect: its blueprint (in the World's
@@ -66,6 +70,11 @@ class CachedFrames {
 
   std::filesystem::path folder_;
   std::uint64_t fingerprint_;
+  std::vector<Collider> scene_colliders_;  // as the unstepped World has them
+  std::vector<Collider> colliders_;        // moved colliders_step_ steps
+  std::uint64_t colliders_step_ = 0;
+  float step_seconds_ = 0.0f;
+  ColliderViews collider_views_;
   std::uint64_t steps_apart_ = 1;
   std::vector<EffectStyle> effects_;
   CacheFrame frame_;

@@ -351,6 +351,7 @@ void render(const RenderOptions& options, std::FILE* out) {
       auto t = Clock::now();
       RenderScene frame_scene = render_scene_of(world);
       frame_scene.layers = cache->at_step(frame_ends[i]);
+      frame_scene.colliders = cache->colliders_at_step(frame_ends[i]);
       totals.simulate += seconds_since(t);
       if (!drawn_frame) {
         arena.execute([&] { renderer.observe(frame_scene); });

@@ -392,6 +392,14 @@ bool Renderer::draw_surfaces(const RenderScene& scene, const ViewTransform& view
       }
     }
   }
+  // The colliders' in the same layout: position, tint and an opaque alpha.
+  const std::array<float, 3>& tint = style_.collider_tint;
+  for (const ColliderView& collider : scene.colliders) {
+    for (const std::uint32_t corner : collider.triangles) {
+      const float* p = collider.positions.data() + 3 * static_cast<std::size_t>(corner);
+      line_data_.insert(line_data_.end(), {p[0], p[1], p[2], tint[0], tint[1], tint[2], 1.0f});
+    }
+  }
   if (line_data_.empty()) return false;
   const std::array<float, 3>& towards = style_.light_direction;
   const Vec3f light = Vec3f(towards[0], towards[1], towards[2]).normalized();

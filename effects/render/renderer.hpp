@@ -47,6 +47,8 @@ namespace plume {
 struct RenderStyle {
   std::array<float, 3> background{0.02f, 0.025f, 0.045f};
   std::array<float, 3> ground_tint{0.55f, 0.6f, 0.7f};
+  // The colliders' surfaces: a grey stone, lit as the spring meshes are.
+  std::array<float, 3> collider_tint{0.46f, 0.44f, 0.42f};
   // The look of particles whose pool has no colour or size columns (a "particles" effect).
   std::array<float, 4> default_colour{0.75f, 0.85f, 1.0f, 1.0f};
   float default_size = 0.08f;  // metres

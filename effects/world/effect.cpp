@@ -127,6 +127,19 @@ void Effect::place_collider(std::size_t i, const Vec3f& centre, const Eigen::Mat
   }
 }
 
+// A layer that steps moves its own copy; one that does not (waiting, finished, or not yet
+// allocated: its blueprint) is put where the scene's copy is.
+void Effect::follow_collider(std::size_t i, const Collider& now) {
+  for (EffectLayer& layer : layers_) {
+    if (layer.system && stage_ == Stage::running) continue;
+    ColliderSet& set = layer.system ? layer.system->colliders() : layer.blueprint.model.colliders;
+    // A jump the host placed is kept: the layer makes it when it steps.
+    if (i < set.colliders().size()) {
+      set.restore_pose(i, now.shape, now.velocity, now.angular_velocity, set.placed(i));
+    }
+  }
+}
+
 void Effect::cap_particles(std::size_t most) {
   if (fixed_set_ || layers_.front().system) return;  // built as it is, or allocated already
   std::size_t total = 0;

@@ -75,6 +75,10 @@ class Effect {
   // with fewer has none of the scene's), in its running system and in its blueprint, which
   // a pool allocated later starts from (ColliderSet::place).
   void place_collider(std::size_t i, const Vec3f& centre, const Eigen::Matrix3f& turn, const Vec3f& velocity);
+  // Puts scene collider i of the layers that do not step now (waiting or finished, or their
+  // blueprints) where `now` is: a kinematic collider's scene copy after a step, which the
+  // running layers' copies keep up with by themselves.
+  void follow_collider(std::size_t i, const Collider& now);
   // Shrinks the layers' pools so that together they hold at most `most` particles (before
   // they are allocated; a fixed set is left as built).
   void cap_particles(std::size_t most);

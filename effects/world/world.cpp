@@ -50,6 +50,7 @@ std::uint64_t World::collisions_dropped() const noexcept { return impl_->collisi
 std::span<const NumericalFault> World::faults() const noexcept { return impl_->faults(); }
 std::span<const ParticleView> World::particles() const noexcept { return impl_->particles(); }
 std::span<const PlaneView> World::planes() const noexcept { return impl_->planes(); }
+std::span<const ColliderView> World::colliders() const noexcept { return impl_->collider_views(); }
 double World::interpolation() const noexcept { return impl_->interpolation(); }
 std::size_t World::alive() const noexcept { return impl_->alive(); }
 

@@ -454,9 +454,26 @@ void WorldImpl::step_once() {
       if (slots_[s].in_use) step_effect(s, allowance);
     }
   });
+  move_colliders();
   ++steps_taken_;
   // Accumulated like each system's own clock, so the two always agree.
   time_ += dt_;
+}
+
+// The scene's copy of the kinematic colliders moves as every running effect's does, step for
+// step, so that effects that start later, instances triggered later and the views find them
+// where the running effects' particles do; effects still waiting to start follow it.
+void WorldImpl::move_colliders() {
+  const float h = static_cast<float>(dt_);
+  for (std::size_t i = 0; i < colliders_.size(); ++i) {
+    Collider& c = colliders_[i];
+    if (!c.moves()) continue;
+    move_kinematically(c, h);
+    collider_turns_[i] = turn_over(c.angular_velocity, h) * collider_turns_[i];
+    for (std::size_t s = 0; s < effects_.size(); ++s) {
+      if (slots_[s].in_use) effects_[s].follow_collider(i, c);
+    }
+  }
 }
 
 void WorldImpl::step() {
@@ -482,6 +499,7 @@ std::size_t WorldImpl::advance(double frame_dt) {
 }
 
 void WorldImpl::update_views() {
+  collider_views_.update(colliders_);
   views_.clear();
   for (std::size_t s = 0; s < effects_.size(); ++s) {
     if (!slots_[s].in_use) continue;

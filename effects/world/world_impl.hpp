@@ -4,6 +4,7 @@
 // templates of triggered effects, the events, faults and views of the last step.
 #include <tbb/task_arena.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include <plume/collider_handle.hpp>
+#include <plume/collider_view.hpp>
 #include <plume/collision_event.hpp>
 #include <plume/effect_handle.hpp>
 #include <plume/effect_rules.hpp>
@@ -29,6 +31,7 @@
 #include "core/integrator.hpp"
 #include "core/plane_collider.hpp"
 #include "effects/scene/scene_data.hpp"
+#include "effects/world/collider_mesh.hpp"
 #include "effects/world/effect.hpp"
 #include "effects/world/fault_policy.hpp"
 
@@ -75,6 +78,9 @@ class WorldImpl {
   [[nodiscard]] EffectStats slot_stats(std::size_t slot) const;
   [[nodiscard]] std::optional<EffectEnergy> energy(EffectHandle handle) const;
   [[nodiscard]] std::span<const PlaneView> planes() const noexcept { return planes_view_; }
+  [[nodiscard]] std::span<const ColliderView> collider_views() const noexcept { return collider_views_.views(); }
+  // The scene's colliders where the last step left them (the World's own copy).
+  [[nodiscard]] std::span<const Collider> scene_colliders() const noexcept { return colliders_; }
   // Stops the effect emitting; its particles live out their lives. False for a stale handle.
   bool stop(EffectHandle handle) noexcept;
   // Moves the effect's emitter to `position`, moving on at `velocity`. False for a stale
@@ -159,6 +165,7 @@ class WorldImpl {
   void collect_collisions(std::size_t slot) noexcept;
   void update_culling() noexcept;
   void update_views();
+  void move_colliders();
   void reserve_views();
   void add_planes(const Effect& effect);
   void add_slot(Effect effect, Slot slot);
@@ -199,6 +206,7 @@ class WorldImpl {
   std::uint64_t collisions_dropped_ = 0;
   std::vector<ParticleView> views_;
   std::vector<PlaneView> planes_view_;
+  ColliderViews collider_views_;  // the scene colliders' surfaces, for drawing
   std::optional<Camera> view_;
   float view_aspect_ = 1.0f;
   std::size_t steps_taken_ = 0;

@@ -42,6 +42,7 @@
 #include <plume/camera.hpp>
 #include <plume/light.hpp>
 #include <plume/collider_handle.hpp>
+#include <plume/collider_view.hpp>
 #include <plume/collision_event.hpp>
 #include <plume/effect_handle.hpp>
 #include <plume/effect_rules.hpp>
@@ -150,6 +151,9 @@ class World {
   // Every distinct plane the effects collide with, for drawing the ground (known before
   // the effects' pools are, so the ground shows from the first frame).
   [[nodiscard]] std::span<const PlaneView> planes() const noexcept;
+  // Every scene collider's surface as triangles where the last step left it, in the scene's
+  // order (<plume/collider_view.hpp>); valid until the next step or advance.
+  [[nodiscard]] std::span<const ColliderView> colliders() const noexcept;
   // How far the host's time is past the last step, in steps: in [0, 1). A renderer draws
   // x + interpolation() dt v to show the particles at the host's time.
   [[nodiscard]] double interpolation() const noexcept;

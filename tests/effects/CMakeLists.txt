@@ -42,6 +42,7 @@ plume_test_binary(plume_effects_tests
   cli/cli_test.cpp
   presets/presets_test.cpp
   world/camera_view_test.cpp
+  world/collider_mesh_test.cpp
   presets/preset_scene_test.cpp
   cli/effects_cli_test.cpp
   presets/spring_effects_test.cpp

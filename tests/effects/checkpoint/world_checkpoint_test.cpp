@@ -7,6 +7,7 @@
 // at 1 and 2 threads, and saved at one thread count and resumed at the other.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -195,6 +196,42 @@ TEST(WorldCheckpointColliders, AJumpPlacedBeforeTheCheckpointIsMadeAfterIt) {
   restore_checkpoint(resumed, "test.ckpt", checkpoint_bytes(first, kFingerprint), kFingerprint);
   run(resumed, 4);
   EXPECT_EQ(resumed.state_hash(), whole.state_hash());
+}
+
+TEST(WorldCheckpointColliders, AMovingColliderAndAnEffectWaitingToStartResumeWhereTheyWere) {
+  // A lift rising at 0.5 m/s, a rock the host moves at step 100 into the path of a flake that
+  // appears at 1 s; the checkpoint at step 120 falls while the flake's effect still waits.
+  const auto build = [] {
+    return World(parse_scene(R"({"colliders": [
+        {"type": "box", "name": "lift", "centre": [0, -0.1, 0], "half_extents": [2, 0.1, 2], "velocity": [0, 0.5, 0]},
+        {"type": "sphere", "name": "rock", "centre": [5, 0, 0], "radius": 0.5}],
+      "effects": [{"type": "snow", "name": "drop", "start": 1, "position": [0, 2, 0], "shape": {"type": "point"},
+                   "rate": 0, "bursts": [{"time": 0, "count": 1}], "lifetime": 100, "speed": [0, 0], "spread": 0,
+                   "drag": 0, "turbulence": 0, "ground": null}]})", "lift.json"),
+                 {.threads = 1});
+  };
+  const auto play = [](World& world, int from, int to) {
+    for (int s = from; s < to; ++s) {
+      if (s == 100) world.move_collider(world.find_collider("rock"), {0.0f, 1.2f, 0.0f});
+      world.step();
+    }
+  };
+  World whole = build();
+  play(whole, 0, 480);
+  World first = build();
+  play(first, 0, 120);
+  World resumed = build();
+  restore_checkpoint(resumed, "test.ckpt", checkpoint_bytes(first, kFingerprint), kFingerprint);
+  play(resumed, 120, 480);
+  ASSERT_EQ(whole.particles().size(), 1u);
+  EXPECT_NEAR(whole.particles()[0].y[0], 1.7f, 2e-3f) << "the flake lies on the moved rock";
+  EXPECT_EQ(resumed.state_hash(), whole.state_hash());
+  ASSERT_EQ(resumed.colliders().size(), whole.colliders().size());
+  for (std::size_t i = 0; i < whole.colliders().size(); ++i) {
+    const std::span<const float> a = resumed.colliders()[i].positions, b = whole.colliders()[i].positions;
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin())) << "collider " << i << " is drawn where it was";
+  }
 }
 
 // A checkpoint of one scene does not restore into another, even under the right fingerprint.

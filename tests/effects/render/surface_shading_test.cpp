@@ -1,6 +1,7 @@
-// Spring meshes drawn as lit surfaces, against what projection and Lambert's law predict: a
-// flat cloth facing the camera covers exactly the pixels inside its projected corners, and
-// its shade is the cosine of the light's angle to its normal.
+// Spring meshes and colliders drawn as lit surfaces, against what projection and Lambert's law
+// predict: a flat cloth facing the camera covers exactly the pixels inside its projected
+// corners, and its shade is the cosine of the light's angle to its normal; a sphere collider
+// covers the disc its silhouette projects to, lit on the side the light comes from.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 
 #include "effects/render/renderer.hpp"
 #include "effects/render/view_transform.hpp"
+#include "effects/world/collider_mesh.hpp"
 
 namespace plume {
 namespace {
@@ -137,6 +139,49 @@ TEST(SurfaceShading, ItsShadeIsTheCosineOfTheLightsAngleToItsNormal) {
   EXPECT_EQ(shade_at(120.0f, 10.0f), 0) << "lit from behind, without translucency, the side seen is dark";
   // Both sides shade alike: seen from behind, lit from behind.
   EXPECT_EQ(shade_at(180.0f, -10.0f), full);
+}
+
+TEST(SurfaceShading, ASphereColliderCoversTheDiscItsSilhouetteProjectsToLitOnTheLightsSide) {
+  Collider rock;
+  rock.shape = SolidSphere{{0.0f, 0.0f, 0.0f}, 1.0f};
+  std::vector<float> positions;
+  std::vector<std::uint32_t> triangles;
+  collider_mesh(rock, positions, triangles);
+  const ColliderView colliders[] = {{"rock", positions, triangles}};
+  RenderStyle style = unlit_black();
+  style.ambient = 0.0f;
+  style.light_direction = {1.0f, 0.0f, 0.0f};  // from +x: the right half lit
+  Renderer renderer(kSide, kSide, style);
+  RenderScene scene{camera_at(10.0f), {}, {}};
+  scene.colliders = colliders;
+  const Image image = renderer.render(scene);
+  // Seen from 10 m, a unit sphere's silhouette is a cone of half-angle asin(1 / 10): on the
+  // image a disc of radius tan(that) / tan(fov / 2) half-widths.
+  const float radius = std::tan(std::asin(0.1f)) / std::tan(22.5f * std::numbers::pi_v<float> / 180.0f) * kSide / 2;
+  ASSERT_GT(radius, 6.0f);
+  int lit = 0, dark = 0;
+  for (int py = 0; py < kSide; ++py) {
+    for (int px = 0; px < kSide; ++px) {
+      const float dx = static_cast<float>(px) + 0.5f - kSide / 2, dy = static_cast<float>(py) + 0.5f - kSide / 2;
+      const float r = std::sqrt(dx * dx + dy * dy);
+      if (r > radius + 1.0f) {
+        EXPECT_EQ(brightness(image, px, py), 0) << px << ", " << py << " is off the sphere";
+      }
+      // Inside the tessellated disc (24 segments: its edge dips 1 % inside the true one),
+      // the side towards the light shows, the other is dark.
+      if (r < 0.95f * radius - 1.0f && std::abs(dx) > 0.3f * radius) {
+        if (dx > 0.0f) {
+          ++lit;
+          EXPECT_GT(brightness(image, px, py), 0) << px << ", " << py << " faces the light";
+        } else {
+          ++dark;
+          EXPECT_EQ(brightness(image, px, py), 0) << px << ", " << py << " faces away from it";
+        }
+      }
+    }
+  }
+  EXPECT_GT(lit, 20);
+  EXPECT_GT(dark, 20);
 }
 
 }  // namespace
