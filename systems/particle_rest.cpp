@@ -5,10 +5,11 @@
 namespace plume {
 
 std::size_t list_awake(const ParticleSpan& tile, std::span<const Plane> planes,
-                       std::span<const std::uint32_t* const> contact, std::uint32_t* awake) noexcept {
+                       std::span<const std::uint32_t* const> contact, const Aabb* colliders,
+                       std::uint32_t* awake) noexcept {
   constexpr std::uint32_t kOnIt = kInFront | kResting;
   // First whether each particle rests, in `awake` itself, in loops without branches that the
-  // compiler vectorises: lying on some rough plane, and still.
+  // compiler vectorises: lying on some rough plane, still, and clear of the colliders.
   std::uint32_t* const rests = awake;
   std::fill(rests, rests + tile.n, 0u);
   for (std::size_t p = 0; p < planes.size(); ++p) {
@@ -18,6 +19,15 @@ std::size_t list_awake(const ParticleSpan& tile, std::span<const Plane> planes,
   }
   for (std::size_t i = 0; i < tile.n; ++i) {
     rests[i] &= ((tile.vx[i] == 0.0f) & (tile.vy[i] == 0.0f) & (tile.vz[i] == 0.0f)) ? 1u : 0u;
+  }
+  if (colliders != nullptr) {
+    const Vec3f& lo = colliders->lo;
+    const Vec3f& hi = colliders->hi;
+    for (std::size_t i = 0; i < tile.n; ++i) {
+      const bool clear = (tile.x[i] < lo.x()) | (tile.x[i] > hi.x()) | (tile.y[i] < lo.y()) | (tile.y[i] > hi.y()) |
+                         (tile.z[i] < lo.z()) | (tile.z[i] > hi.z());
+      rests[i] &= clear ? 1u : 0u;
+    }
   }
   // Then the awake ones listed over it, in place: entry i is read before any write reaches it.
   std::size_t count = 0;

@@ -6,7 +6,8 @@
 // plane no harder along it than friction holds (|a_T| <= mu |a_N|, a_N into the plane) ends an
 // Euler or symplectic Euler step where it began, with v = 0: v' = h a, the contact removes
 // v'_N without a bounce (it rests), friction removes v'_T whole, and static friction puts it
-// back where the step began (core/plane_collider.hpp). Stepping it is work for nothing, and the
+// back where the step began (core/plane_collider.hpp); and a collider acts on it only where
+// the colliders' swept bounds reach. Stepping it is work for nothing, and the
 // fields (curl noise above all) are most of a step's work. So in each tile (256 particles)
 // the particles still (v = 0 exactly) and resting on one of the rough planes skip integrate
 // and collide, and only age: the others are gathered into a packed run of their own, stepped,
@@ -27,16 +28,19 @@
 #include <cstdint>
 #include <span>
 
+#include "core/colliders/aabb.hpp"
 #include "core/particle_span.hpp"
 #include "core/plane_collider.hpp"
 
 namespace plume {
 
 // Lists in `awake` (room for tile.n) the span's particles that are not lying still on one of
-// the planes with friction, in order, and returns how many; contact[p] is plane p's
-// classification of the span (classify_contacts).
+// the planes with friction outside `colliders` (where colliders may act; null without any),
+// in order, and returns how many; contact[p] is plane p's classification of the span
+// (classify_contacts).
 std::size_t list_awake(const ParticleSpan& tile, std::span<const Plane> planes,
-                       std::span<const std::uint32_t* const> contact, std::uint32_t* awake) noexcept;
+                       std::span<const std::uint32_t* const> contact, const Aabb* colliders,
+                       std::uint32_t* awake) noexcept;
 
 // Whether the tile starting at pool index `first` (a multiple of `tile`) is checked, stepped
 // in full, at step number `step`.

@@ -70,6 +70,7 @@ struct ParticleSystem::Scratch {
   // A tile's awake particles when some rest (systems/particle_rest.hpp): their indices, and
   // their state packed.
   AlignedBuffer<std::uint32_t> awake;
+  AlignedBuffer<std::uint8_t> awake_dying;
   AlignedBuffer<float> awake_x, awake_y, awake_z, awake_vx, awake_vy, awake_vz, awake_inverse_mass, awake_age;
   SolverWorkspace<ColumnState<float>> workspace;
   StepTimings timings;  // this thread's share of the step's phases
@@ -86,6 +87,7 @@ struct ParticleSystem::Scratch {
         buffer->reset(size);
       }
       awake.reset(size);
+      awake_dying.reset(size);
       contact.clear();
     }
     while (contact.size() < planes) contact.emplace_back(mass.capacity());
@@ -151,13 +153,14 @@ void ParticleSystem::keep_deaths(bool keep) {
   if (keep) deaths_.reserve(pool_.capacity());
 }
 
-// A run of particles: its first index in the pool, its state, its inverse masses and its
-// ages (null for a pool without).
+// A run of particles: its first index in the pool, its state, its inverse masses, its ages
+// (null for a pool without) and its marks to die (a byte each).
 struct ParticleSystem::Run {
   std::size_t begin;
   ParticleSpan particles;
   const float* inverse_mass;
   const float* age;
+  std::uint8_t* dying;
 };
 
 template <class Executor>
@@ -172,7 +175,8 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
                              pool_.column(Attribute::vy), pool_.column(Attribute::vz)}
                     .subspan(begin, n),
                 pool_.column(Attribute::inverse_mass) + begin,
-                pool_.has(Attribute::age) ? pool_.column(Attribute::age) + begin : nullptr};
+                pool_.has(Attribute::age) ? pool_.column(Attribute::age) + begin : nullptr,
+                pool_.marks() + begin};
   // Classifying contacts counts as collision work, as the projection after the step does.
   timed(sink(s.timings.collide), [&] { classify<Executor>(run, s); });
   const std::size_t awake = may_rest(method, run) ? list_awake(run, s) : run.particles.n;
@@ -187,11 +191,12 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
 }
 
 // Particles at rest on a rough plane keep their state between their tile's checks
-// (systems/particle_rest.hpp): only under the Euler methods, tiles of the chunked path, and
-// without colliders or kept contacts (whose work the rule does not cover).
+// (systems/particle_rest.hpp): only under the Euler methods, tiles of the chunked path, clear
+// of the colliders, and without kept contacts (recorded by pool index, which a packed run of
+// the awake ones does not keep).
 bool ParticleSystem::may_rest(Integrator method, const Run& run) const noexcept {
   const std::uint32_t every = model_.rest_check_every;
-  if (every == 0 || !model_.springs.empty() || !model_.colliders.empty() || contacts_) return false;
+  if (every == 0 || !model_.springs.empty() || model_.colliders.reaches_everywhere() || contacts_) return false;
   if (method != Integrator::euler && method != Integrator::symplectic_euler) return false;
   return !rest_checked(steps_, run.begin, kTile, every);
 }
@@ -200,7 +205,8 @@ std::size_t ParticleSystem::list_awake(const Run& run, Scratch& s) const noexcep
   const std::uint32_t* contact[kMostRestPlanes];
   const std::size_t planes = std::min(model_.planes.size(), kMostRestPlanes);
   for (std::size_t p = 0; p < planes; ++p) contact[p] = s.contact[p].data();
-  return plume::list_awake(run.particles, std::span(model_.planes).first(planes), std::span(contact, planes),
+  const Aabb* colliders = model_.colliders.empty() ? nullptr : &model_.colliders.reach();
+  return plume::list_awake(run.particles, std::span(model_.planes).first(planes), std::span(contact, planes), colliders,
                            s.awake.data());
 }
 
@@ -211,6 +217,7 @@ void ParticleSystem::step_awake(Integrator method, double h, const Run& run, std
   const std::uint32_t* index = s.awake.data();
   const ParticleSpan& from = run.particles;
   const std::size_t planes = model_.planes.size();
+  const bool colliders = !model_.colliders.empty();
   for (std::size_t k = 0; k < awake; ++k) {
     const std::uint32_t i = index[k];
     s.awake_x[k] = from.x[i];
@@ -221,17 +228,24 @@ void ParticleSystem::step_awake(Integrator method, double h, const Run& run, std
     s.awake_vz[k] = from.vz[i];
     s.awake_inverse_mass[k] = run.inverse_mass[i];
     if (run.age != nullptr) s.awake_age[k] = run.age[i];
+    s.awake_dying[k] = run.dying[i];
     s.mass[k] = s.mass[i];
     s.start_x[k] = s.start_x[i];
     s.start_y[k] = s.start_y[i];
     s.start_z[k] = s.start_z[i];
+    if (colliders) {
+      s.start_vx[k] = s.start_vx[i];
+      s.start_vy[k] = s.start_vy[i];
+      s.start_vz[k] = s.start_vz[i];
+    }
     for (std::size_t p = 0; p < planes; ++p) s.contact[p][k] = s.contact[p][i];
   }
   const Run packed{run.begin,
                    {awake, s.awake_x.data(), s.awake_y.data(), s.awake_z.data(), s.awake_vx.data(),
                     s.awake_vy.data(), s.awake_vz.data()},
                    s.awake_inverse_mass.data(),
-                   run.age != nullptr ? s.awake_age.data() : nullptr};
+                   run.age != nullptr ? s.awake_age.data() : nullptr,
+                   s.awake_dying.data()};
   integrate<SerialExecutor>(method, h, packed, s);
   timed(sink(s.timings.collide), [&] { collide<SerialExecutor>(packed, s); });
   for (std::size_t k = 0; k < awake; ++k) {
@@ -242,6 +256,7 @@ void ParticleSystem::step_awake(Integrator method, double h, const Run& run, std
     from.vx[i] = s.awake_vx[k];
     from.vy[i] = s.awake_vy[k];
     from.vz[i] = s.awake_vz[k];
+    run.dying[i] = s.awake_dying[k];  // a drain's kills
   }
 }
 
@@ -323,7 +338,7 @@ void ParticleSystem::collide(const Run& run, Scratch& s) {
   Executor::blocks(run.particles.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
     const std::size_t first = run.begin + b;
     const ParticleSpan particles = run.particles.subspan(b, e - b);
-    std::uint8_t* const dying = pool_.marks() + first;
+    std::uint8_t* const dying = run.dying + b;
     ContactSink sink;
     if (contacts_) {
       sink = {&contacts_->local(), contacts_->reaction(), first, pool_.serial() + first,

@@ -52,6 +52,11 @@ class ColliderSet {
   std::size_t collide(const ParticleSpan& now, const ParticleSpan& start, std::uint8_t* dying,
                       const ContactSink* sink = nullptr) const noexcept;
 
+  // Where the colliders may act on a step (after advance(): their swept bounds, grown by
+  // epsilon), and whether a container acts everywhere. A step outside it meets no collider.
+  [[nodiscard]] const Aabb& reach() const noexcept { return grid_.domain(); }
+  [[nodiscard]] bool reaches_everywhere() const noexcept { return grid_.has_unbounded(); }
+
   // The broad phase's cell count, for the benchmarks' report.
   [[nodiscard]] std::size_t grid_cells() const noexcept { return grid_.cells(); }
 

@@ -1,7 +1,8 @@
-// Particles at rest (systems/particle_rest.hpp): tiles lying still on a rough plane skip the
-// fields and the integrator between checks. Where friction holds them at every check the state
-// is bit for bit that of a run in which every particle steps; where a gust slides them, they
-// start at most check_every - 1 steps late, and lie at most that many steps' travel behind.
+// Particles at rest (systems/particle_rest.hpp): particles lying still on a rough plane skip
+// the fields and the integrator between checks. Where friction holds them at every check the
+// state is bit for bit that of a run in which every particle steps, also with a collider
+// sweeping through them; where a gust slides them, they start at most check_every - 1 steps
+// late, and lie at most that many steps' travel behind.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
@@ -70,6 +71,34 @@ TEST(ParticleRest, SnowHeldByFrictionRestsAndEndsBitForBitAsIfEveryFlakeStepped)
     // Landed within a second, the flakes rest about seven steps in eight of the last two.
     EXPECT_GT(resting.rested_particle_steps(), 4096u * 400u) << threads << " threads";
   }
+}
+
+TEST(ParticleRest, AColliderSweepingThroughRestingFlakesMeetsThemAsIfTheyAllStepped) {
+  // A paddle 0.6 m tall sweeps across the landed flakes at 2 m/s from 0.5 s on: those inside
+  // its swept bounds are awake, the rest rest, and the state is the never-resting run's.
+  const auto with_paddle = [](std::uint32_t check_every) {
+    ParticleSystem system = flakes(0.2f, 4.0f, {0.5f, 0.0f, 0.2f}, 0.5f, 0.2f, true, check_every);
+    Collider paddle;
+    paddle.shape = SolidBox{{-2.0f, 0.3f, 3.2f}, {0.2f, 0.3f, 4.0f}, Eigen::Matrix3f::Identity()};
+    paddle.velocity = {2.0f, 0.0f, 0.0f};
+    paddle.restitution = 0.3f;
+    system.colliders().add(paddle);
+    return system;
+  };
+  ParticleSystem stepping = with_paddle(0);
+  ParticleSystem resting = with_paddle(kCheck);
+  tbb::task_arena arena(2);
+  arena.execute([&] {
+    for (int s = 0; s < 960; ++s) {
+      stepping.step(Integrator::symplectic_euler, kStep);
+      resting.step(Integrator::symplectic_euler, kStep);
+    }
+  });
+  EXPECT_EQ(hash_of(resting), hash_of(stepping));
+  EXPECT_GT(resting.rested_particle_steps(), 4096u * 400u);
+  // The paddle went through them: flakes were pushed beyond the lattice's far edge, x = 6.3.
+  const ParticlePool& pool = stepping.pool();
+  EXPECT_GT(*std::max_element(pool.column(Attribute::px), pool.column(Attribute::px) + pool.alive()), 6.5f);
 }
 
 TEST(ParticleRest, AGustThatSlidesTheFlakesWakesThemAtMostCheckEveryStepsLate) {
