@@ -1,6 +1,6 @@
 #pragma once
-// Particles at rest: whole tiles of particles that lie still on a rough plane skip the fields
-// and the integrator between checks, and wake when a check finds them moving.
+// Particles at rest: particles that lie still on a rough plane skip the fields and the
+// integrator between checks, and wake when a check finds them moving.
 //
 // A particle that lies on a plane with friction, v = 0, and whose fields push it into the
 // plane no harder along it than friction holds (|a_T| <= mu |a_N|, a_N into the plane) ends an
@@ -9,15 +9,15 @@
 // back where the step began (core/plane_collider.hpp); and a collider acts on it only where
 // the colliders' swept bounds reach. Stepping it is work for nothing, and the
 // fields (curl noise above all) are most of a step's work. So in each tile (256 particles)
-// the particles still (v = 0 exactly) and resting on one of the rough planes skip integrate
-// and collide, and only age: the others are gathered into a packed run of their own, stepped,
-// and put back; a tile with none awake skips both phases whole.
+// the particles still (v = 0 exactly), resting on one of the rough planes and outside the
+// colliders' reach skip integrate and collide, and only age: the others are gathered into a
+// packed run of their own, stepped, and put back; a tile with none awake skips both phases.
 //
 // The wake rule: every `check_every` steps each tile is stepped in full all the same, tiles
 // staggered by their index so that the checks spread over the steps. A particle whose fields
 // have grown strong enough to slide or lift it (a gust) wakes at its tile's next check: at most
 // check_every - 1 steps late, so a particle starts to slide that many steps late, and lies
-// that far behind a never-sleeping run, at most (check_every - 1) h times the speed it slides
+// that far behind a run in which nothing rests, at most (check_every - 1) h times the speed it slides
 // at. Where friction holds at every check (snow under a breeze), a resting particle never
 // moves in either run, and the states are bit for bit the same.
 //
