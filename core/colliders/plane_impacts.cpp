@@ -5,8 +5,8 @@
 namespace plume {
 namespace {
 
-// As the plane's response kernel does, whole groups are tested for an impact at once, in a
-// loop without branches: most groups have none, and skip the per-particle work.
+// As in the plane's response kernel, whole groups are tested for an impact first: most groups
+// have none, and skip the per-particle work.
 constexpr std::size_t kGroup = 16;
 
 }  // namespace
