@@ -218,14 +218,13 @@ void ParticleSystem::step_awake(Integrator method, double h, const Run& run, std
   const ParticleSpan& from = run.particles;
   const std::size_t planes = model_.planes.size();
   const bool colliders = !model_.colliders.empty();
+  // The state columns, the pool's beside the packed run's: gathered here, put back after.
+  float* const pool_state[] = {from.x, from.y, from.z, from.vx, from.vy, from.vz};
+  float* const packed_state[] = {s.awake_x.data(),  s.awake_y.data(),  s.awake_z.data(),
+                                 s.awake_vx.data(), s.awake_vy.data(), s.awake_vz.data()};
   for (std::size_t k = 0; k < awake; ++k) {
     const std::uint32_t i = index[k];
-    s.awake_x[k] = from.x[i];
-    s.awake_y[k] = from.y[i];
-    s.awake_z[k] = from.z[i];
-    s.awake_vx[k] = from.vx[i];
-    s.awake_vy[k] = from.vy[i];
-    s.awake_vz[k] = from.vz[i];
+    for (std::size_t c = 0; c < 6; ++c) packed_state[c][k] = pool_state[c][i];
     s.awake_inverse_mass[k] = run.inverse_mass[i];
     if (run.age != nullptr) s.awake_age[k] = run.age[i];
     s.awake_dying[k] = run.dying[i];
@@ -241,8 +240,8 @@ void ParticleSystem::step_awake(Integrator method, double h, const Run& run, std
     for (std::size_t p = 0; p < planes; ++p) s.contact[p][k] = s.contact[p][i];
   }
   const Run packed{run.begin,
-                   {awake, s.awake_x.data(), s.awake_y.data(), s.awake_z.data(), s.awake_vx.data(),
-                    s.awake_vy.data(), s.awake_vz.data()},
+                   {awake, packed_state[0], packed_state[1], packed_state[2], packed_state[3], packed_state[4],
+                    packed_state[5]},
                    s.awake_inverse_mass.data(),
                    run.age != nullptr ? s.awake_age.data() : nullptr,
                    s.awake_dying.data()};
@@ -250,12 +249,7 @@ void ParticleSystem::step_awake(Integrator method, double h, const Run& run, std
   timed(sink(s.timings.collide), [&] { collide<SerialExecutor>(packed, s); });
   for (std::size_t k = 0; k < awake; ++k) {
     const std::uint32_t i = index[k];
-    from.x[i] = s.awake_x[k];
-    from.y[i] = s.awake_y[k];
-    from.z[i] = s.awake_z[k];
-    from.vx[i] = s.awake_vx[k];
-    from.vy[i] = s.awake_vy[k];
-    from.vz[i] = s.awake_vz[k];
+    for (std::size_t c = 0; c < 6; ++c) pool_state[c][i] = packed_state[c][k];
     run.dying[i] = s.awake_dying[k];  // a drain's kills
   }
 }
