@@ -4,8 +4,11 @@
 // div a = 0 exactly (the divergence of a curl vanishes) and particles swirl without bunching
 // or spreading. f = m a.
 //
-// psi's three components are independent lattice value noises (lattice_noise.hpp) of
-// p = (x - d t) / L, sharing one lattice cell per particle and differing in their hash seed.
+// psi's three components are lattice value noises (lattice_noise.hpp) of p = (x - d t) / L
+// that share one lattice cell per particle and one hash per cell corner: each corner's 32
+// hash bits give three independent 10-bit values, one per component (a full-avalanche hash
+// makes its bit fields independent). 1024 levels are ample for noise whose corner values
+// are random anyway, and one hash instead of three per corner is most of the field's cost.
 // With the analytic gradients g_k = grad psi_k (lattice units),
 //   curl psi = (g_z.y - g_y.z, g_x.z - g_z.x, g_y.x - g_x.y).
 // The pattern drifts with velocity d (turbulence carried by the mean flow, Taylor's frozen
@@ -39,17 +42,34 @@ struct Axis {
   return {h0, h0 + multiplier, quintic_fade(c.offset), quintic_fade_slope(c.offset)};
 }
 
-// The gradient of one value noise (seed s) in the cell described by ax, ay, az.
+// Component k's value at a corner with hash h: bits [10k + 2, 10k + 12) as a level centred
+// in one of 1024 equal bins of [-1, 1), so the values are symmetric about 0.
+[[gnu::always_inline]] inline float corner_value(std::uint32_t h, int k) noexcept {
+  const auto level = static_cast<float>(static_cast<std::int32_t>((h >> (10 * k + 2)) & 1023u));
+  return level * 0x1.0p-9f + (0x1.0p-10f - 1.0f);
+}
+
+// The corners' hashes h_abc (a, b, c: 0 or 1 along x, y, z) of the cell described by ax, ay,
+// az, for seed s.
+struct CornerHashes {
+  std::uint32_t h000, h100, h010, h110, h001, h101, h011, h111;
+};
+[[gnu::always_inline]] inline CornerHashes corner_hashes(const Axis& ax, const Axis& ay, const Axis& az,
+                                                         std::uint32_t s) noexcept {
+  const std::uint32_t y0z0 = ay.h0 + az.h0 + s, y1z0 = ay.h1 + az.h0 + s;
+  const std::uint32_t y0z1 = ay.h0 + az.h1 + s, y1z1 = ay.h1 + az.h1 + s;
+  return {hash32(ax.h0 + y0z0), hash32(ax.h1 + y0z0), hash32(ax.h0 + y1z0), hash32(ax.h1 + y1z0),
+          hash32(ax.h0 + y0z1), hash32(ax.h1 + y0z1), hash32(ax.h0 + y1z1), hash32(ax.h1 + y1z1)};
+}
+
+// The gradient of component k's value noise in the cell.
 [[gnu::always_inline]] inline CurlNoiseSample gradient(const Axis& ax, const Axis& ay, const Axis& az,
-                                                       std::uint32_t s) noexcept {
-  const auto corner = [s](std::uint32_t hx, std::uint32_t hy, std::uint32_t hz) {
-    return hash_to_signed_unit(hash32(hx + hy + hz + s));
-  };
-  // Corner values v_abc (a, b, c: 0 or 1 along x, y, z) and their blends along x.
-  const float v000 = corner(ax.h0, ay.h0, az.h0), v100 = corner(ax.h1, ay.h0, az.h0);
-  const float v010 = corner(ax.h0, ay.h1, az.h0), v110 = corner(ax.h1, ay.h1, az.h0);
-  const float v001 = corner(ax.h0, ay.h0, az.h1), v101 = corner(ax.h1, ay.h0, az.h1);
-  const float v011 = corner(ax.h0, ay.h1, az.h1), v111 = corner(ax.h1, ay.h1, az.h1);
+                                                       const CornerHashes& h, int k) noexcept {
+  // Corner values v_abc and their blends along x.
+  const float v000 = corner_value(h.h000, k), v100 = corner_value(h.h100, k);
+  const float v010 = corner_value(h.h010, k), v110 = corner_value(h.h110, k);
+  const float v001 = corner_value(h.h001, k), v101 = corner_value(h.h101, k);
+  const float v011 = corner_value(h.h011, k), v111 = corner_value(h.h111, k);
   const float d00 = v100 - v000, d10 = v110 - v010, d01 = v101 - v001, d11 = v111 - v011;
   const float x00 = v000 + ax.s * d00, x10 = v010 + ax.s * d10;
   const float x01 = v001 + ax.s * d01, x11 = v011 + ax.s * d11;
@@ -63,15 +83,16 @@ struct Axis {
 
 }  // namespace curl_noise_detail
 
-// curl psi at lattice point p, for potentials seeded seed, seed + 1, seed + 2.
-// |p| must stay below 2^31 (lattice_cell).
+// curl psi at lattice point p, for the potentials of one seed. |p| must stay below 2^31
+// (lattice_cell).
 [[gnu::always_inline]] inline CurlNoiseSample curl_of_noise(float px, float py, float pz,
                                                             std::uint32_t seed) noexcept {
   using namespace curl_noise_detail;
   const Axis ax = axis(px, kLatticeX), ay = axis(py, kLatticeY), az = axis(pz, kLatticeZ);
-  const CurlNoiseSample gx = gradient(ax, ay, az, seed);      // grad psi_x
-  const CurlNoiseSample gy = gradient(ax, ay, az, seed + 1);  // grad psi_y
-  const CurlNoiseSample gz = gradient(ax, ay, az, seed + 2);  // grad psi_z
+  const CornerHashes h = corner_hashes(ax, ay, az, seed);
+  const CurlNoiseSample gx = gradient(ax, ay, az, h, 0);  // grad psi_x
+  const CurlNoiseSample gy = gradient(ax, ay, az, h, 1);  // grad psi_y
+  const CurlNoiseSample gz = gradient(ax, ay, az, h, 2);  // grad psi_z
   return {gz.y - gy.z, gx.z - gz.x, gy.x - gx.y};
 }
 

@@ -46,6 +46,33 @@ TEST(CurlNoise, IsDivergenceFree) {
   EXPECT_LT(largest_divergence, 1e-2 * largest_partial);
 }
 
+// The three components come from bit fields of one hash per lattice corner: were the fields
+// not independent, the components would correlate or differ in spread.
+TEST(CurlNoise, ComponentsAreUncorrelatedAndAlikeInSpread) {
+  constexpr int kSamples = 20000;
+  double sum[3] = {}, square[3] = {}, cross[3] = {};  // cross: xy, yz, zx
+  for (int k = 0; k < kSamples; ++k) {
+    // Points spread over ~10^4 lattice cells, never two in one cell's same spot.
+    const Vec3f p(0.731f * static_cast<float>(k % 97), 0.577f * static_cast<float>((k / 97) % 89),
+                  0.419f * static_cast<float>(k / (97 * 89)) + 0.013f * static_cast<float>(k % 7));
+    const Vec3f f = field(p);
+    for (int i = 0; i < 3; ++i) {
+      sum[i] += f[i];
+      square[i] += static_cast<double>(f[i]) * f[i];
+      cross[i] += static_cast<double>(f[i]) * f[(i + 1) % 3];
+    }
+  }
+  const double n = kSamples;
+  double spread[3];
+  for (int i = 0; i < 3; ++i) spread[i] = std::sqrt(square[i] / n - (sum[i] / n) * (sum[i] / n));
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const double correlation = (cross[i] / n - (sum[i] / n) * (sum[j] / n)) / (spread[i] * spread[j]);
+    EXPECT_LT(std::fabs(correlation), 0.05) << i;
+    EXPECT_NEAR(spread[i] / spread[j], 1.0, 0.1) << i;
+  }
+}
+
 TEST(CurlNoise, IsContinuousAcrossLatticeFaces) {
   for (float face : {-3.0f, 0.0f, 1.0f, 7.0f}) {
     const Vec3f below(std::nextafter(face, -100.0f), 0.3f, -1.7f), above(face, 0.3f, -1.7f);
