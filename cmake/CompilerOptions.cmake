@@ -12,6 +12,7 @@ target_compile_options(plume_options INTERFACE
   # changes no result: every operation is still IEEE-rounded and in source order.
   -fno-trapping-math -fno-math-errno)
 target_include_directories(plume_options INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+include(cmake/X86Level.cmake)
 
 set(plume_sanitizer_builds 0)
 foreach(option PLUME_SANITIZE_ADDRESS PLUME_SANITIZE_THREAD PLUME_BUILD_FUZZERS)
