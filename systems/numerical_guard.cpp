@@ -20,15 +20,20 @@ bool bad(const ParticlePool& pool, const GuardLimits& limits, std::size_t i) {
            within(Attribute::vy, limits.max_speed) && within(Attribute::vz, limits.max_speed));
 }
 
-// Any bad particle in [begin, end): a branch-free pass the compiler vectorises.
-bool any_bad(const ParticlePool& pool, const GuardLimits& limits, std::size_t begin, std::size_t end) {
-  const float* x[3] = {pool.column(Attribute::px), pool.column(Attribute::py), pool.column(Attribute::pz)};
-  const float* v[3] = {pool.column(Attribute::vx), pool.column(Attribute::vy), pool.column(Attribute::vz)};
+// Any bad particle of n in the state columns x, y, z, vx, vy, vz: a branch-free pass the
+// compiler vectorises.
+bool any_beyond(const float* const (&state)[6], std::size_t n, const GuardLimits& limits) noexcept {
+  const float* __restrict x = state[0];
+  const float* __restrict y = state[1];
+  const float* __restrict z = state[2];
+  const float* __restrict vx = state[3];
+  const float* __restrict vy = state[4];
+  const float* __restrict vz = state[5];
+  const float position = limits.max_position, speed = limits.max_speed;
   int bad_count = 0;
-  for (std::size_t i = begin; i < end; ++i) {
-    const bool ok = std::fabs(x[0][i]) <= limits.max_position && std::fabs(x[1][i]) <= limits.max_position &&
-                    std::fabs(x[2][i]) <= limits.max_position && std::fabs(v[0][i]) <= limits.max_speed &&
-                    std::fabs(v[1][i]) <= limits.max_speed && std::fabs(v[2][i]) <= limits.max_speed;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool ok = std::fabs(x[i]) <= position && std::fabs(y[i]) <= position && std::fabs(z[i]) <= position &&
+                    std::fabs(vx[i]) <= speed && std::fabs(vy[i]) <= speed && std::fabs(vz[i]) <= speed;
     bad_count += ok ? 0 : 1;
   }
   return bad_count != 0;
@@ -47,11 +52,22 @@ struct Rate {
 
 }  // namespace
 
-std::optional<FaultyParticle> first_fault(const ParticlePool& pool, const GuardLimits& limits) {
+bool any_beyond(const ParticleSpan& particles, const GuardLimits& limits) noexcept {
+  const float* const state[6] = {particles.x, particles.y, particles.z, particles.vx, particles.vy, particles.vz};
+  return any_beyond(state, particles.n, limits);
+}
+
+std::optional<FaultyParticle> first_fault(const ParticlePool& pool, const GuardLimits& limits, std::size_t from) {
   constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  const std::size_t alive = pool.alive();
+  if (from >= alive) return std::nullopt;
   std::atomic<std::size_t> first{kNone};
-  parallel_blocks(pool.alive(), kStreamGrain, [&](std::size_t begin, std::size_t end) {
-    if (!any_bad(pool, limits, begin, end)) return;
+  parallel_blocks(alive - from, kStreamGrain, [&](std::size_t b, std::size_t e) {
+    const std::size_t begin = from + b;
+    const float* const state[6] = {pool.column(Attribute::px) + begin, pool.column(Attribute::py) + begin,
+                                   pool.column(Attribute::pz) + begin, pool.column(Attribute::vx) + begin,
+                                   pool.column(Attribute::vy) + begin, pool.column(Attribute::vz) + begin};
+    if (!any_beyond(state, e - b, limits)) return;
     std::size_t i = begin;
     while (!bad(pool, limits, i)) ++i;
     // The minimum over blocks, whatever order they finish in.

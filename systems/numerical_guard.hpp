@@ -5,6 +5,9 @@
 //
 // The scan reads the position and velocity columns once, in parallel blocks; the fault it
 // reports is the lowest-index bad particle, so the report is the same at any thread count.
+// A system told the limits (ParticleSystem::set_guard) checks each tile at the end of its
+// step, while the tile is in cache, so the scan after the step only reads what the step did
+// not check (particles emitted since) unless the step saw a bad one.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -12,6 +15,7 @@
 
 #include "core/integrator.hpp"
 #include "core/particle_pool.hpp"
+#include "core/particle_span.hpp"
 #include "core/vec3.hpp"
 #include "systems/particle_model.hpp"
 
@@ -32,9 +36,13 @@ struct FaultyParticle {
   [[nodiscard]] bool finite() const noexcept { return position.allFinite() && velocity.allFinite(); }
 };
 
-// The lowest-index live particle whose position or velocity is not finite or beyond the
-// limits, if any.
-std::optional<FaultyParticle> first_fault(const ParticlePool& pool, const GuardLimits& limits);
+// Whether any of the particles has a position or velocity that is not finite or is beyond
+// the limits: a branch-free pass the compiler vectorises.
+[[nodiscard]] bool any_beyond(const ParticleSpan& particles, const GuardLimits& limits) noexcept;
+
+// The lowest-index live particle from `from` on whose position or velocity is not finite or
+// beyond the limits, if any: with `from` the particles already known within them.
+std::optional<FaultyParticle> first_fault(const ParticlePool& pool, const GuardLimits& limits, std::size_t from = 0);
 
 // Removes every such particle (and compacts the pool); returns how many.
 std::size_t remove_faults(ParticlePool& pool, const GuardLimits& limits);

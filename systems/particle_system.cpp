@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "core/colliders/plane_impacts.hpp"
@@ -75,6 +76,7 @@ struct ParticleSystem::Scratch {
   SolverWorkspace<ColumnState<float>> workspace;
   StepTimings timings;  // this thread's share of the step's phases
   std::uint64_t rested = 0;  // this thread's particles that rested this step
+  bool beyond_guard = false;  // whether a tile of this thread's had a particle beyond the guard's limits
 
   // At least a whole chunk: the first chunk a scratch meets may be a short one (a pool's
   // last, or a young pool), and growing later would allocate in the middle of a run.
@@ -116,6 +118,7 @@ void ParticleSystem::restore_clock(double time, std::uint64_t particle_steps, st
   time_ = time;
   particle_steps_ = particle_steps;
   steps_ = steps;
+  guarded_ = 0;  // the pool was set by other means
 }
 
 std::span<const double> ParticleSystem::implicit_warm_start() const noexcept {
@@ -134,6 +137,7 @@ void ParticleSystem::restart(double t) noexcept {
   deaths_.clear();
   if (contacts_) contacts_->clear();
   spring_history_.clear();
+  guarded_ = 0;
   time_ = t;
 }
 
@@ -188,6 +192,7 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
     if (awake > 0) step_awake(method, h, run, awake, s);
   }
   timed(sink(s.timings.age), [&] { age<Executor>(h, run, s); });
+  if (guard_ && any_beyond(run.particles, *guard_)) s.beyond_guard = true;
 }
 
 // Particles at rest on a rough plane keep their state between their tile's checks
@@ -389,6 +394,7 @@ void ParticleSystem::compact() {
 }
 
 void ParticleSystem::step(Integrator method, double h) {
+  guarded_ = 0;
   if (fluid_) {
     timed(sink(timings_.interact), [&] { fluid_->step(pool_, h); });
     particle_steps_ += pool_.alive();
@@ -419,10 +425,14 @@ void ParticleSystem::step(Integrator method, double h) {
   // Drains, and impacts that kill, kill particles of pools that do not age, too.
   const bool kills = model_.colliders.kills() || (contacts_ && contacts_->reaction().kill);
   if (pool_.has(Attribute::age) || kills) timed(sink(timings_.compact), [&] { compact(); });
+  bool beyond_guard = std::exchange(pool_scratch_->beyond_guard, false);
   for (Scratch& scratch : chunk_scratch_->per_thread) {
     rested_particle_steps_ += scratch.rested;
     scratch.rested = 0;
+    beyond_guard = std::exchange(scratch.beyond_guard, false) || beyond_guard;
   }
+  // Every survivor was checked in its tile, and compact() packed them to the front.
+  if (guard_ && !beyond_guard) guarded_ = pool_.alive();
   if (measuring_) {
     for (Scratch& scratch : chunk_scratch_->per_thread) {
       timings_ += scratch.timings;

@@ -42,6 +42,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -49,6 +50,7 @@
 #include "core/integrator.hpp"
 #include "core/particle_pool.hpp"
 #include "systems/particle_death.hpp"
+#include "systems/numerical_guard.hpp"
 #include "systems/particle_model.hpp"
 #include "systems/spring_history.hpp"
 #include "systems/step_timings.hpp"
@@ -101,6 +103,13 @@ class ParticleSystem {
   void keep_contacts(std::size_t budget, ContactReaction reaction = {});
   [[nodiscard]] std::span<const ContactEvent> contacts() const noexcept;
   [[nodiscard]] std::uint64_t contacts_dropped() const noexcept;
+
+  // With a guard's limits, each step checks every tile it stepped against them
+  // (systems/numerical_guard.hpp) while the tile is in cache; guarded() is then how many of
+  // the pool's leading particles the last step found within them: all it left alive, or 0
+  // when it saw one beyond. Emitted particles, appended after the step, are not among them.
+  void set_guard(const GuardLimits& limits) noexcept { guard_ = limits; }
+  [[nodiscard]] std::size_t guarded() const noexcept { return guarded_; }
 
   // Per-phase timings, summed over the steps taken while measuring (off by default: it
   // costs a few clock reads per chunk).
@@ -171,6 +180,8 @@ class ParticleSystem {
   bool keep_deaths_ = false;
   std::vector<ParticleDeath> deaths_;
   std::unique_ptr<ContactLog> contacts_;  // the step's impacts, when kept
+  std::optional<GuardLimits> guard_;
+  std::size_t guarded_ = 0;
   bool measuring_ = false;
   StepTimings timings_;
   std::uint64_t particle_steps_ = 0;

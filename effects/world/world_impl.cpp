@@ -367,6 +367,9 @@ void WorldImpl::step_effect(std::size_t s, std::uint64_t& allowance) {
   }
   const std::uint64_t overflowed = effect.overflowed();
   const std::uint64_t limited = effect.budget_limited();
+  for (std::size_t layer = 0; layer < effect.layers().size(); ++layer) {
+    if (ParticleSystem* system = effect.system(layer)) system->set_guard(guard_.limits);
+  }
   effect.step(integrator_, h, allowance);
   collect_collisions(s);
   guard_effect(s, h);
@@ -425,7 +428,8 @@ void WorldImpl::guard_effect(std::size_t s, double h) {
   for (std::size_t layer = 0; layer < effect.layers().size(); ++layer) {
     ParticleSystem* system = effect.system(layer);
     if (system == nullptr) continue;
-    const std::optional<FaultyParticle> bad = first_fault(system->pool(), guard_.limits);
+    // What the step itself checked (all it stepped, unless it saw a fault) is not read again.
+    const std::optional<FaultyParticle> bad = first_fault(system->pool(), guard_.limits, system->guarded());
     if (!bad) continue;
     // A fault is rare: describing it may allocate.
     NumericalFault fault{EffectHandle(static_cast<std::uint32_t>(s), slots_[s].generation), effect.name(),

@@ -2,6 +2,8 @@
 // limits), removes such particles, and names the likely cause with the explicit step limit.
 #include "systems/numerical_guard.hpp"
 
+#include "systems/particle_system.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,6 +38,36 @@ TEST(NumericalGuard, TheLowestBadParticleIsReportedWhateverTheBlocks) {
   EXPECT_EQ(remove_faults(pool, GuardLimits{}), 3u);
   EXPECT_EQ(pool.alive(), 49997u);
   EXPECT_FALSE(first_fault(pool, GuardLimits{}).has_value());
+}
+
+TEST(NumericalGuard, AScanFromAnIndexReportsOnlyWhatLiesPastIt) {
+  ParticlePool pool = pool_at_rest(30000);
+  pool.column(Attribute::vx)[1000] = std::numeric_limits<float>::quiet_NaN();
+  pool.column(Attribute::vx)[25000] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(first_fault(pool, GuardLimits{}, 1001)->index, 25000u);
+  EXPECT_FALSE(first_fault(pool, GuardLimits{}, 25001).has_value());
+  EXPECT_FALSE(first_fault(pool, GuardLimits{}, 30000).has_value());
+}
+
+// A guarded step checks what it stepped: all it left alive when every particle is within
+// the limits, none when one is not, so the scan after it reads the rest.
+TEST(NumericalGuard, AGuardedStepSaysHowManyParticlesItFoundWithinTheLimits) {
+  constexpr std::size_t kParticles = 5000;  // several chunks and tiles
+  ParticleModel model;
+  model.forces.push_back(Gravity{});
+  ParticleSystem system(PoolDescription{kParticles, {}}, model);
+  system.pool().spawn(kParticles);
+  for (std::size_t i = 0; i < kParticles; ++i) system.pool().column(Attribute::px)[i] = static_cast<float>(i);
+  system.step(Integrator::euler, 0.01);
+  EXPECT_EQ(system.guarded(), 0u);  // no limits: nothing checked
+  system.set_guard(GuardLimits{});
+  system.step(Integrator::euler, 0.01);
+  EXPECT_EQ(system.guarded(), kParticles);
+  EXPECT_FALSE(first_fault(system.pool(), GuardLimits{}, system.guarded()).has_value());
+  system.pool().column(Attribute::vz)[3210] = 2.0e5f;  // runs away during the next step
+  system.step(Integrator::euler, 0.01);
+  EXPECT_EQ(system.guarded(), 0u);
+  EXPECT_EQ(first_fault(system.pool(), GuardLimits{}, system.guarded())->index, 3210u);
 }
 
 TEST(NumericalGuard, InfinityAndNaNAreFaultsAtAnyLimit) {
