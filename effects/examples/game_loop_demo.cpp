@@ -8,11 +8,11 @@
 namespace plume {
 namespace {
 
-// Snow: 8000 flakes a second living 14-16 s, ~120,000 alive; the campfire: 20,000 flames a
-// second living 0.4-0.9 s, ~13,000 alive.
+// Snow: 10,500 flakes a second living 14-16 s, ~157,000 alive; the campfire: 20,000 flames
+// a second living 0.4-0.9 s, ~13,000 alive.
 const char* const kScene = R"({"fps": 60, "substeps": 4, "integrator": "symplectic_euler", "seed": 5,
   "effects": [
-    {"type": "snow", "name": "snowfall", "position": [0, 12, 0], "rate": 8000, "max_particles": 150000},
+    {"type": "snow", "name": "snowfall", "position": [0, 12, 0], "rate": 10500, "max_particles": 180000},
     {"type": "fire", "name": "campfire", "rate": 20000, "max_particles": 25000}]})";
 
 constexpr float kOrbit = 8.0f;          // m: the smoking object's circle about the fire
