@@ -20,6 +20,13 @@ void age_particles(const LifeColumns& c, float h, float* __restrict normalised) 
   }
 }
 
+void normalise_ages(const LifeColumns& c, float* __restrict normalised) noexcept {
+  const float* __restrict age = c.age;
+  const float* __restrict lifetime = c.lifetime;
+  const std::size_t n = c.n;
+  for (std::size_t i = 0; i < n; ++i) normalised[i] = std::min(age[i] / lifetime[i], 1.0f);
+}
+
 namespace {
 
 void flicker(const Flicker& f, std::size_t n, const float* __restrict age, const std::uint64_t* __restrict serial,

@@ -47,6 +47,9 @@ struct LifeColumns {
 // receives min(age / lifetime, 1) for the look.
 void age_particles(const LifeColumns& c, float h, float* normalised) noexcept;
 
+// normalised[i] = min(age / lifetime, 1), as age_particles gives it, without ageing.
+void normalise_ages(const LifeColumns& c, float* normalised) noexcept;
+
 // Applies the look to the particles from their normalised ages.
 void apply_attributes_over_life(const AttributesOverLife& look, const LifeColumns& c,
                                 const float* normalised) noexcept;

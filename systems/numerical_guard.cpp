@@ -20,8 +20,7 @@ bool bad(const ParticlePool& pool, const GuardLimits& limits, std::size_t i) {
            within(Attribute::vy, limits.max_speed) && within(Attribute::vz, limits.max_speed));
 }
 
-// Any bad particle of n in the state columns x, y, z, vx, vy, vz: a branch-free pass the
-// compiler vectorises.
+// Any bad particle of n in the state columns x, y, z, vx, vy, vz.
 bool any_beyond(const float* const (&state)[6], std::size_t n, const GuardLimits& limits) noexcept {
   const float* __restrict x = state[0];
   const float* __restrict y = state[1];
@@ -30,13 +29,15 @@ bool any_beyond(const float* const (&state)[6], std::size_t n, const GuardLimits
   const float* __restrict vy = state[4];
   const float* __restrict vz = state[5];
   const float position = limits.max_position, speed = limits.max_speed;
-  int bad_count = 0;
+  // & rather than &&: all six tests every time, so the loop has no branch to stop it
+  // vectorising.
+  unsigned bad = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool ok = std::fabs(x[i]) <= position && std::fabs(y[i]) <= position && std::fabs(z[i]) <= position &&
-                    std::fabs(vx[i]) <= speed && std::fabs(vy[i]) <= speed && std::fabs(vz[i]) <= speed;
-    bad_count += ok ? 0 : 1;
+    const bool ok = (std::fabs(x[i]) <= position) & (std::fabs(y[i]) <= position) & (std::fabs(z[i]) <= position) &
+                    (std::fabs(vx[i]) <= speed) & (std::fabs(vy[i]) <= speed) & (std::fabs(vz[i]) <= speed);
+    bad |= ok ? 0u : 1u;
   }
-  return bad_count != 0;
+  return bad != 0;
 }
 
 std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {

@@ -168,7 +168,7 @@ struct ParticleSystem::Run {
 };
 
 template <class Executor>
-void ParticleSystem::advance_range(Integrator method, double h, std::size_t begin, std::size_t end,
+void ParticleSystem::advance_range(Integrator method, double h, StepLook look, std::size_t begin, std::size_t end,
                                    Scratch& s) {
   const std::size_t n = end - begin;
   s.reserve(n, model_.planes.size());
@@ -191,7 +191,7 @@ void ParticleSystem::advance_range(Integrator method, double h, std::size_t begi
     s.rested += run.particles.n - awake;
     if (awake > 0) step_awake(method, h, run, awake, s);
   }
-  timed(sink(s.timings.age), [&] { age<Executor>(h, run, s); });
+  timed(sink(s.timings.age), [&] { age<Executor>(h, look, run, s); });
   if (guard_ && any_beyond(run.particles, *guard_)) s.beyond_guard = true;
 }
 
@@ -359,13 +359,25 @@ void ParticleSystem::collide(const Run& run, Scratch& s) {
 
 // Then life: age, mark the dying, and look the part.
 template <class Executor>
-void ParticleSystem::age(double h, const Run& run, Scratch& s) {
+void ParticleSystem::age(double h, StepLook look, const Run& run, Scratch& s) {
   if (!pool_.has(Attribute::age)) return;
   const float step = static_cast<float>(h);
   Executor::blocks(run.particles.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
     const LifeColumns life = life_columns(pool_, run.begin + b, e - b);
     age_particles(life, step, s.normalised_age.data() + b);
-    apply_attributes_over_life(model_.look, life, s.normalised_age.data() + b);
+    if (look == StepLook::apply) apply_attributes_over_life(model_.look, life, s.normalised_age.data() + b);
+  });
+}
+
+void ParticleSystem::apply_look() {
+  if (!pool_.has(Attribute::age)) return;
+  parallel_blocks(pool_.alive(), kTile, [&](std::size_t b, std::size_t e) {
+    for (std::size_t tile = b; tile < e; tile += kTile) {
+      const LifeColumns life = life_columns(pool_, tile, std::min(e, tile + kTile) - tile);
+      float normalised[kTile];
+      normalise_ages(life, normalised);
+      apply_attributes_over_life(model_.look, life, normalised);
+    }
   });
 }
 
@@ -393,7 +405,7 @@ void ParticleSystem::compact() {
   pool_.compact();
 }
 
-void ParticleSystem::step(Integrator method, double h) {
+void ParticleSystem::step(Integrator method, double h, StepLook look) {
   guarded_ = 0;
   if (fluid_) {
     timed(sink(timings_.interact), [&] { fluid_->step(pool_, h); });
@@ -414,12 +426,12 @@ void ParticleSystem::step(Integrator method, double h) {
       for (std::size_t c = first; c != last; ++c) {
         const std::size_t end = std::min(n, (c + 1) * kChunk);
         for (std::size_t tile = c * kChunk; tile < end; tile += kTile) {
-          advance_range<SerialExecutor>(method, h, tile, std::min(end, tile + kTile), scratch);
+          advance_range<SerialExecutor>(method, h, look, tile, std::min(end, tile + kTile), scratch);
         }
       }
     });
   } else {
-    advance_range<ParallelExecutor>(method, h, 0, n, *pool_scratch_);
+    advance_range<ParallelExecutor>(method, h, look, 0, n, *pool_scratch_);
   }
   if (contacts_) contacts_->gather();
   // Drains, and impacts that kill, kill particles of pools that do not age, too.

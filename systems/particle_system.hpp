@@ -66,6 +66,11 @@ class InteractionStep;
 class SphFluid;
 class ContactLog;
 
+// Whether a step ends by giving each particle the look for its age (colour, alpha, size:
+// systems/attributes_over_life.hpp). The look is a function of the age alone, so a host that
+// draws once after several steps defers it on all but the last and gets the same pool.
+enum class StepLook { apply, defer };
+
 class ParticleSystem {
  public:
   // The clock starts at start_time (time-dependent fields see scene time). Throws
@@ -89,7 +94,9 @@ class ParticleSystem {
   void restart(double t) noexcept;
 
   // Advances the live particles by h seconds. Runs in the caller's task arena.
-  void step(Integrator method, double h);
+  void step(Integrator method, double h, StepLook look = StepLook::apply);
+  // Gives every live particle the look for its age now: after steps that deferred it.
+  void apply_look();
 
   // With deaths kept, each step records the particles it removed, in index order, for
   // deaths(). The record is sized to the pool's capacity once, here.
@@ -145,7 +152,8 @@ class ParticleSystem {
 
   // The step over particles [begin, end): its phases below, in order.
   template <class Executor>
-  void advance_range(Integrator method, double h, std::size_t begin, std::size_t end, Scratch& scratch);
+  void advance_range(Integrator method, double h, StepLook look, std::size_t begin, std::size_t end,
+                     Scratch& scratch);
   // The masses the fields scale by, and where each particle stands against each plane.
   template <class Executor>
   void classify(const Run& run, Scratch& scratch);
@@ -160,9 +168,9 @@ class ParticleSystem {
   // The post-step projection out of the planes.
   template <class Executor>
   void collide(const Run& run, Scratch& scratch);
-  // Ageing, kill marks and the look for the age.
+  // Ageing, kill marks and, unless deferred, the look for the age.
   template <class Executor>
-  void age(double h, const Run& run, Scratch& scratch);
+  void age(double h, StepLook look, const Run& run, Scratch& scratch);
   // After every range, serially: record the dying and pack the survivors.
   void compact();
   // Where a phase adds its seconds: the field while measuring, nowhere otherwise.

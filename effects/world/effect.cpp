@@ -207,7 +207,7 @@ void Effect::step(Integrator method, double dt) {
   step(method, dt, unlimited);
 }
 
-void Effect::step(Integrator method, double dt, std::uint64_t& allowance) {
+void Effect::step(Integrator method, double dt, std::uint64_t& allowance, StepLook look) {
   if (stage_ == Stage::finished) return;
   if (stage_ == Stage::waiting) {
     if (time_ + dt <= placement_.start) {
@@ -217,13 +217,19 @@ void Effect::step(Integrator method, double dt, std::uint64_t& allowance) {
     if (!layers_.front().system) allocate();
     stage_ = Stage::running;
   }
-  for (EffectLayer& layer : layers_) layer.system->step(method, dt);
+  for (EffectLayer& layer : layers_) layer.system->step(method, dt, look);
   emit(dt, allowance);
   time_ += dt;
   const std::size_t live = alive();
   peak_alive_ = std::max(peak_alive_, live);
   const bool emitting = time_ < placement_.end;
   if (!emitting && live == 0) release();
+}
+
+void Effect::apply_look() {
+  for (EffectLayer& layer : layers_) {
+    if (layer.system) layer.system->apply_look();
+  }
 }
 
 std::size_t Effect::alive() const noexcept {

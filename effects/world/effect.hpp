@@ -53,8 +53,10 @@ class Effect {
 
   // Steps the effect over its time [time(), time() + dt). New particles take at most
   // `allowance` (the budget left); it is reduced by those spawned, and the shortfall is
-  // counted in budget_limited().
-  void step(Integrator method, double dt, std::uint64_t& allowance);
+  // counted in budget_limited(). `look` as for ParticleSystem::step.
+  void step(Integrator method, double dt, std::uint64_t& allowance, StepLook look = StepLook::apply);
+  // Gives every layer's particles the look for their age: after steps that deferred it.
+  void apply_look();
   // Steps with no budget.
   void step(Integrator method, double dt);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include <plume/scene_error.hpp>
 
@@ -352,7 +353,7 @@ void WorldImpl::record(const WorldEvent& event) noexcept {
   }
 }
 
-void WorldImpl::step_effect(std::size_t s, std::uint64_t& allowance) {
+void WorldImpl::step_effect(std::size_t s, std::uint64_t& allowance, StepLook look) {
   Effect& effect = effects_[s];
   Slot& slot = slots_[s];
   double h = dt_;
@@ -370,7 +371,8 @@ void WorldImpl::step_effect(std::size_t s, std::uint64_t& allowance) {
   for (std::size_t layer = 0; layer < effect.layers().size(); ++layer) {
     if (ParticleSystem* system = effect.system(layer)) system->set_guard(guard_.limits);
   }
-  effect.step(integrator_, h, allowance);
+  effect.step(integrator_, h, allowance, look);
+  slot.look_deferred = look == StepLook::defer;
   collect_collisions(s);
   guard_effect(s, h);
   const EffectHandle handle(static_cast<std::uint32_t>(s), slot.generation);
@@ -448,14 +450,14 @@ void WorldImpl::guard_effect(std::size_t s, double h) {
   }
 }
 
-void WorldImpl::step_once() {
+void WorldImpl::step_once(StepLook look) {
   const std::uint64_t budget = options_.particle_budget;
   const std::uint64_t live = alive();
   std::uint64_t allowance = budget == 0 ? std::numeric_limits<std::uint64_t>::max() : budget - std::min(budget, live);
   step_collisions_ = 0;
   arena_->execute([&] {
     for (std::size_t s = 0; s < effects_.size(); ++s) {
-      if (slots_[s].in_use) step_effect(s, allowance);
+      if (slots_[s].in_use) step_effect(s, allowance, look);
     }
   });
   move_colliders();
@@ -483,7 +485,7 @@ void WorldImpl::move_colliders() {
 void WorldImpl::step() {
   begin_events();
   update_culling();
-  step_once();
+  step_once(StepLook::apply);
   update_views();
   events_seen_ = events_.size();
 }
@@ -496,10 +498,23 @@ std::size_t WorldImpl::advance(double frame_dt) {
   update_culling();
   const std::size_t steps =
       pay_steps(pending_, dropped_, frame_dt, dt_, static_cast<std::size_t>(options_.max_steps_per_advance));
-  for (std::size_t i = 0; i < steps; ++i) step_once();
+  // Only the frame's end is drawn: the looks are given once, by the last step each effect takes.
+  for (std::size_t i = 0; i < steps; ++i) step_once(i + 1 == steps ? StepLook::apply : StepLook::defer);
+  finish_looks();
   update_views();
   events_seen_ = events_.size();
   return steps;
+}
+
+// Effects whose last step in the advance came before its last (a culled effect stepping at a
+// lower rate, one that finished), given their look now.
+void WorldImpl::finish_looks() {
+  arena_->execute([&] {
+    for (std::size_t s = 0; s < effects_.size(); ++s) {
+      if (!std::exchange(slots_[s].look_deferred, false) || !slots_[s].in_use) continue;
+      effects_[s].apply_look();
+    }
+  });
 }
 
 void WorldImpl::update_views() {

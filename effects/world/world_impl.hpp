@@ -145,6 +145,7 @@ class WorldImpl {
     std::uint32_t generation = 1;
     bool in_use = true;
     bool culled = false;
+    bool look_deferred = false;  // its last step in this advance deferred the look
     // Per layer, its springs' ends as index pairs for ParticleView::springs (fixed sets only:
     // their particles never move between slots).
     std::vector<std::vector<std::uint32_t>> spring_ends{};
@@ -158,8 +159,11 @@ class WorldImpl {
     std::uint64_t triggered = 0;
   };
 
-  void step_once();
-  void step_effect(std::size_t slot, std::uint64_t& allowance);
+  // One step of every effect; all but an advance's last defer the look (StepLook), and
+  // finish_looks() gives it to the effects whose last step deferred it.
+  void step_once(StepLook look);
+  void step_effect(std::size_t slot, std::uint64_t& allowance, StepLook look);
+  void finish_looks();
   void guard_effect(std::size_t slot, double h);
   void record(const WorldEvent& event) noexcept;
   void collect_collisions(std::size_t slot) noexcept;

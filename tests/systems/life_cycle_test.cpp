@@ -125,6 +125,43 @@ TEST(LifeCycle, FlickerDimsAlphaWithinItsDepthAndDiffersBetweenParticles) {
   EXPECT_GT(alphas.size(), 100u);
 }
 
+// The look is a function of the age alone: steps that defer it, then one that applies it
+// (or apply_look()), leave the pool as steps that all apply it.
+TEST(LifeCycle, ADeferredLookEndsAsALookGivenEveryStep) {
+  const auto look = [] {
+    ParticleModel model;
+    model.look.colour.add_key(0.0f, {1.0f, 1.0f, 0.5f}).add_key(0.6f, {1.0f, 0.3f, 0.0f}).add_key(1.0f, {0.2f, 0.2f, 0.2f});
+    model.look.alpha.add_key(0.0f, {0.0f}).add_key(0.2f, {1.0f}).add_key(1.0f, {0.0f});
+    model.look.size.add_key(0.0f, {0.1f}).add_key(1.0f, {0.7f});
+    model.look.flicker = Flicker{0.4f, 9.0f};
+    return model;
+  };
+  const auto hash_of = [](const ParticleSystem& system) {
+    StateHash hash;
+    hash_pool(system.pool(), hash);
+    return hash.hex();
+  };
+  ParticleSystem every_step = mortal_line(3000, look()), deferred = mortal_line(3000, look()),
+                 applied_after = mortal_line(3000, look());
+  for (int frame = 0; frame < 2; ++frame) {  // 8 steps: particles living 9 to 13 remain
+    for (int substep = 0; substep < 4; ++substep) {
+      every_step.step(Integrator::symplectic_euler, kStep);
+      deferred.step(Integrator::symplectic_euler, kStep, substep == 3 ? StepLook::apply : StepLook::defer);
+      applied_after.step(Integrator::symplectic_euler, kStep, StepLook::defer);
+    }
+    applied_after.apply_look();
+    ASSERT_EQ(hash_of(deferred), hash_of(every_step)) << frame;
+    ASSERT_EQ(hash_of(applied_after), hash_of(every_step)) << frame;
+  }
+  // Deferring does defer: one more step leaves the look a step behind.
+  ASSERT_GT(deferred.pool().alive(), 0u);
+  const float alpha = deferred.pool().column(Attribute::alpha)[0];
+  deferred.step(Integrator::symplectic_euler, kStep, StepLook::defer);
+  EXPECT_EQ(deferred.pool().column(Attribute::alpha)[0], alpha);
+  every_step.step(Integrator::symplectic_euler, kStep);
+  EXPECT_NE(every_step.pool().column(Attribute::alpha)[0], alpha);
+}
+
 TEST(LifeCycle, FlickerNeedsAnAlphaCurveToScale) {
   ParticleModel model;
   model.look.flicker = Flicker{0.5f, 10.0f};
