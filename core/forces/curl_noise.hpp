@@ -42,12 +42,14 @@ struct Axis {
   return {h0, h0 + multiplier, quintic_fade(c.offset), quintic_fade_slope(c.offset)};
 }
 
-// Component k's value at a corner with hash h: bits [10k + 2, 10k + 12) as a level centred
-// in one of 1024 equal bins of [-1, 1), so the values are symmetric about 0.
-[[gnu::always_inline]] inline float corner_value(std::uint32_t h, int k) noexcept {
-  const auto level = static_cast<float>(static_cast<std::int32_t>((h >> (10 * k + 2)) & 1023u));
-  return level * 0x1.0p-9f + (0x1.0p-10f - 1.0f);
+// Component k's level at a corner with hash h: bits [10k + 2, 10k + 12), 0 to 1023. The
+// corner's value in [-1, 1) is (level + 1/2) / 512 - 1, but a gradient only takes
+// differences of corner values (the blend weights of each lerp sum to one), so the offset
+// drops out and the gradient of the levels times 1/512 is the noise's (kLevelScale).
+[[gnu::always_inline]] inline float corner_level(std::uint32_t h, int k) noexcept {
+  return static_cast<float>(static_cast<std::int32_t>((h >> (10 * k + 2)) & 1023u));
 }
+inline constexpr float kLevelScale = 0x1.0p-9f;
 
 // The corners' hashes h_abc (a, b, c: 0 or 1 along x, y, z) of the cell described by ax, ay,
 // az, for seed s.
@@ -62,14 +64,14 @@ struct CornerHashes {
           hash32(ax.h0 + y0z1), hash32(ax.h1 + y0z1), hash32(ax.h0 + y1z1), hash32(ax.h1 + y1z1)};
 }
 
-// The gradient of component k's value noise in the cell.
+// The gradient of component k's levels in the cell.
 [[gnu::always_inline]] inline CurlNoiseSample gradient(const Axis& ax, const Axis& ay, const Axis& az,
                                                        const CornerHashes& h, int k) noexcept {
-  // Corner values v_abc and their blends along x.
-  const float v000 = corner_value(h.h000, k), v100 = corner_value(h.h100, k);
-  const float v010 = corner_value(h.h010, k), v110 = corner_value(h.h110, k);
-  const float v001 = corner_value(h.h001, k), v101 = corner_value(h.h101, k);
-  const float v011 = corner_value(h.h011, k), v111 = corner_value(h.h111, k);
+  // Corner levels v_abc and their blends along x.
+  const float v000 = corner_level(h.h000, k), v100 = corner_level(h.h100, k);
+  const float v010 = corner_level(h.h010, k), v110 = corner_level(h.h110, k);
+  const float v001 = corner_level(h.h001, k), v101 = corner_level(h.h101, k);
+  const float v011 = corner_level(h.h011, k), v111 = corner_level(h.h111, k);
   const float d00 = v100 - v000, d10 = v110 - v010, d01 = v101 - v001, d11 = v111 - v011;
   const float x00 = v000 + ax.s * d00, x10 = v010 + ax.s * d10;
   const float x01 = v001 + ax.s * d01, x11 = v011 + ax.s * d11;
@@ -93,7 +95,7 @@ struct CornerHashes {
   const CurlNoiseSample gx = gradient(ax, ay, az, h, 0);  // grad psi_x
   const CurlNoiseSample gy = gradient(ax, ay, az, h, 1);  // grad psi_y
   const CurlNoiseSample gz = gradient(ax, ay, az, h, 2);  // grad psi_z
-  return {gz.y - gy.z, gx.z - gz.x, gy.x - gx.y};
+  return {kLevelScale * (gz.y - gy.z), kLevelScale * (gx.z - gz.x), kLevelScale * (gy.x - gx.y)};
 }
 
 struct CurlNoise {
