@@ -108,18 +108,34 @@ unsigned collide_kernel(const Plane& plane, std::size_t n, const std::uint32_t* 
 void hold_kernel(std::size_t n, const std::uint32_t* __restrict contact, float* __restrict x, float* __restrict y,
                  float* __restrict z, float* __restrict vx, float* __restrict vy, float* __restrict vz,
                  const float* __restrict x0, const float* __restrict y0, const float* __restrict z0) noexcept {
-  for (std::size_t i = 0; i < n; ++i) {
-    const float vxi = vx[i], vyi = vy[i], vzi = vz[i];
-    const std::uint32_t still = ((vxi == 0.0f) & (vyi == 0.0f) & (vzi == 0.0f)) ? 1u : 0u;
-    const std::uint32_t held = still & ((contact[i] & kResting) != 0 ? 1u : 0u);
-    const float sx = x0[i], sy = y0[i], sz = z0[i], xi = x[i], yi = y[i], zi = z[i];
-    x[i] = held ? sx : xi;
-    y[i] = held ? sy : yi;
-    z[i] = held ? sz : zi;
-    vx[i] = held ? 0.0f : vxi;
-    vy[i] = held ? 0.0f : vyi;
-    vz[i] = held ? 0.0f : vzi;
-  }
+  const auto held = [&](std::size_t i) {
+    const std::uint32_t still = ((vx[i] == 0.0f) & (vy[i] == 0.0f) & (vz[i] == 0.0f)) ? 1u : 0u;
+    return still & ((contact[i] & kResting) != 0 ? 1u : 0u);
+  };
+  // As in collide_kernel: a vectorised test skips the groups where nothing is held (most,
+  // outside a settled layer), and the selects of a group with a held particle go through a
+  // buffer, so that neither loop has a conditional store.
+  const auto hold_group = [&](std::size_t group, std::size_t count) __attribute__((always_inline)) {
+    std::uint32_t any_held = 0;
+    for (std::size_t i = group; i < group + count; ++i) any_held |= held(i);
+    if (any_held == 0) return;
+    float out[6][kGroup];
+    for (std::size_t g = 0; g < count; ++g) {
+      const std::size_t i = group + g;
+      const std::uint32_t h = held(i);
+      out[0][g] = h ? x0[i] : x[i];
+      out[1][g] = h ? y0[i] : y[i];
+      out[2][g] = h ? z0[i] : z[i];
+      out[3][g] = h ? 0.0f : vx[i];
+      out[4][g] = h ? 0.0f : vy[i];
+      out[5][g] = h ? 0.0f : vz[i];
+    }
+    float* const columns[6] = {x, y, z, vx, vy, vz};
+    for (std::size_t c = 0; c < 6; ++c) std::copy(out[c], out[c] + count, columns[c] + group);
+  };
+  std::size_t group = 0;
+  for (; group + kGroup <= n; group += kGroup) hold_group(group, kGroup);
+  if (group < n) hold_group(group, n - group);
 }
 
 }  // namespace
