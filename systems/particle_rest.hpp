@@ -12,6 +12,8 @@
 // the particles still (v = 0 exactly), resting on one of the rough planes and outside the
 // colliders' reach skip integrate and collide, and only age: the others are gathered into a
 // packed run of their own, stepped, and put back; a tile with none awake skips both phases.
+// A tile where fewer than a quarter rest is stepped in full, as at a check: packing would
+// cost more than resting saves.
 //
 // The wake rule: every `check_every` steps each tile is stepped in full all the same, tiles
 // staggered by their index so that the checks spread over the steps. A particle whose fields

@@ -184,7 +184,9 @@ void ParticleSystem::advance_range(Integrator method, double h, StepLook look, s
   // Classifying contacts counts as collision work, as the projection after the step does.
   timed(sink(s.timings.collide), [&] { classify<Executor>(run, s); });
   const std::size_t awake = may_rest(method, run) ? list_awake(run, s) : run.particles.n;
-  if (awake == run.particles.n) {
+  // A tile where fewer than a quarter of the particles rest is stepped in full: gathering the
+  // awake ones into a packed run and putting them back would cost more than resting saves.
+  if (4 * awake > 3 * run.particles.n) {
     integrate<Executor>(method, h, run, s);
     timed(sink(s.timings.collide), [&] { collide<Executor>(run, s); });
   } else {
