@@ -15,9 +15,8 @@ void age_particles(const LifeColumns& c, float h, float* __restrict normalised) 
     const float a = age[i] + h;
     age[i] = a;
     dying[i] |= a >= lifetime[i] ? 1 : 0;
-    // An infinite lifetime gives 0; lifetimes are positive, so nothing divides by zero.
-    normalised[i] = std::min(a / lifetime[i], 1.0f);
   }
+  if (normalised != nullptr) normalise_ages(c, normalised);
 }
 
 void normalise_ages(const LifeColumns& c, float* __restrict normalised) noexcept {

@@ -43,8 +43,8 @@ struct LifeColumns {
   float* size = nullptr;   // null when the pool has no size
 };
 
-// age += h, and a particle whose age reaches its lifetime is marked to die. `normalised`
-// receives min(age / lifetime, 1) for the look.
+// age += h, and a particle whose age reaches its lifetime is marked to die. `normalised`,
+// unless null (no look this step), receives min(age / lifetime, 1) for the look.
 void age_particles(const LifeColumns& c, float h, float* normalised) noexcept;
 
 // normalised[i] = min(age / lifetime, 1), as age_particles gives it, without ageing.

@@ -366,8 +366,12 @@ void ParticleSystem::age(double h, StepLook look, const Run& run, Scratch& s) {
   const float step = static_cast<float>(h);
   Executor::blocks(run.particles.n, kStreamGrain, [&](std::size_t b, std::size_t e) {
     const LifeColumns life = life_columns(pool_, run.begin + b, e - b);
+    if (look == StepLook::defer) {
+      age_particles(life, step, nullptr);
+      return;
+    }
     age_particles(life, step, s.normalised_age.data() + b);
-    if (look == StepLook::apply) apply_attributes_over_life(model_.look, life, s.normalised_age.data() + b);
+    apply_attributes_over_life(model_.look, life, s.normalised_age.data() + b);
   });
 }
 
