@@ -15,6 +15,7 @@
 #include "systems/particle_implicit_euler.hpp"
 #include "systems/particle_ode.hpp"
 #include "systems/particle_rest.hpp"
+#include "systems/particle_rk4.hpp"
 #include "systems/phase_timer.hpp"
 #include "systems/fluid/sph_fluid.hpp"
 #include "systems/interaction_step.hpp"
@@ -315,9 +316,12 @@ void ParticleSystem::integrate(Integrator method, double h, const Run& run, Scra
                                          sink(s.timings.forces)},
                             time_);
   timed(seconds, [&] {
-    // The Euler methods skip writing dx/dt: their update reads it where the gather makes it.
+    // The Euler methods and RK4 skip writing dx/dt: their updates read it where the gather
+    // makes it.
     if (method == Integrator::euler || method == Integrator::symplectic_euler) {
       fused_particle_euler_step(ode, method == Integrator::symplectic_euler, h);
+    } else if (method == Integrator::rk4) {
+      fused_particle_rk4_step(ode, h, s.workspace);
     } else if (!implicit) {
       plume::step(method, ode, h, s.workspace);
     } else {

@@ -1,13 +1,16 @@
-// The fused Euler steps (systems/particle_euler.hpp) against the generic solvers on the same
-// ParticleOde: the fusion may only save memory traffic, never change a bit.
+// The fused Euler and RK4 steps (systems/particle_euler.hpp, particle_rk4.hpp) against the
+// generic solvers on the same ParticleOde: the fusion may only save memory traffic, never
+// change a bit.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <vector>
 
 #include "core/integrators/explicit_euler.hpp"
+#include "core/integrators/runge_kutta4.hpp"
 #include "core/integrators/symplectic_euler.hpp"
 #include "systems/particle_euler.hpp"
+#include "systems/particle_rk4.hpp"
 
 namespace plume {
 namespace {
@@ -70,6 +73,20 @@ TEST(ParticleEuler, FusedStepsMatchTheGenericSolversBitForBit) {
       ASSERT_TRUE(generic.same_bits(fused)) << (symplectic ? "symplectic " : "explicit ") << "step " << step;
       EXPECT_EQ(generic_ode.time(), fused_ode.time());
     }
+  }
+}
+
+TEST(ParticleRk4, TheFusedStepMatchesTheGenericSolverBitForBit) {
+  const ParticleModel model = every_field();
+  Particles generic, fused;
+  SolverWorkspace<ColumnState<float>> generic_workspace, fused_workspace;
+  auto generic_ode = generic.ode(model);
+  auto fused_ode = fused.ode(model);
+  for (int step = 0; step < 5; ++step) {
+    runge_kutta4_step(generic_ode, kStep, generic_workspace);
+    fused_particle_rk4_step(fused_ode, kStep, fused_workspace);
+    ASSERT_TRUE(generic.same_bits(fused)) << "step " << step;
+    EXPECT_EQ(generic_ode.time(), fused_ode.time());
   }
 }
 
