@@ -1,10 +1,11 @@
 # The x86-64 microarchitecture level Plume is compiled for (the psABI levels: v1 is SSE2,
 # v2 adds SSE4.2 and POPCNT, v3 AVX2, FMA and BMI2, v4 AVX-512). The per-particle kernels
 # (fields, integrators, collisions) vectorise to the level's width, and v3's 32-bit integer
-# multiply serves curl noise's hashes: at v3, W3/curl steps 3.8x and W5 2.2x as fast as at
-# v1 on the machine README.md's figures come from. Results do not depend on the level:
-# operations stay IEEE-rounded in source order (-ffp-contract=off keeps v3's FMA from fusing
-# them, CompilerOptions.cmake).
+# multiply serves curl noise's hashes: at v3, W3/curl steps 2.5x and W5 1.7x as fast as at
+# v1 on the machine README.md's figures come from. The particle kernels give the same bits
+# at any level: operations stay IEEE-rounded in source order (-ffp-contract=off keeps v3's
+# FMA from fusing them, CompilerOptions.cmake); Eigen's own sums (the implicit solver's)
+# may take another order at another vector width.
 #
 # "host", the default, is the highest of v1-v3 the configuring machine runs (v4 is left to
 # be asked for: AVX-512 lowers some cores' clocks). A binary stops with SIGILL on a machine
