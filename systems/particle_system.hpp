@@ -24,7 +24,8 @@
 //
 // Pools that keep ages (ColumnGroup::life) also live and die: inside the parallel pass each
 // particle ages by h, is marked to die once its age reaches its lifetime (a byte of its own:
-// no races), and takes its look for its age (systems/attributes_over_life.hpp). After the
+// no races), and takes its look for its age (systems/attributes_over_life.hpp) unless the
+// step defers it (StepLook). After the
 // pass, serially: the dying are recorded in index order if deaths are kept (for sub-emitters)
 // and compacted away (ParticlePool::compact), so the survivors' order never depends on threads.
 //
