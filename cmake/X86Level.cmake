@@ -7,11 +7,13 @@
 # FMA from fusing them, CompilerOptions.cmake); Eigen's own sums (the implicit solver's)
 # may take another order at another vector width.
 #
-# "host", the default, is the highest level the configuring machine runs. A binary stops
-# with SIGILL on a machine below its level, so whoever builds Plume for others' machines
-# names their oldest level.
+# "host", the default, is the highest of v1-v3 the configuring machine runs. v4 is there to
+# be asked for: GCC 12's AVX-512 intrinsic headers raise false -Wmaybe-uninitialized
+# warnings in Eigen's reductions (GCC bug 105593, fixed in GCC 13), over a thousand a build.
+# A binary stops with SIGILL on a machine below its level, so whoever builds Plume for
+# others' machines names their oldest level.
 set(PLUME_X86_64_LEVEL host CACHE STRING
-    "x86-64 level to compile for: v1, v2, v3, v4, or host (the highest this machine runs)")
+    "x86-64 level to compile for: v1, v2, v3, v4, or host (the highest of v1-v3 this machine runs)")
 set_property(CACHE PLUME_X86_64_LEVEL PROPERTY STRINGS host v1 v2 v3 v4)
 
 # The CPU flags (/proc/cpuinfo's names) each level needs beyond the one below it. v3 also
@@ -20,9 +22,8 @@ set_property(CACHE PLUME_X86_64_LEVEL PROPERTY STRINGS host v1 v2 v3 v4)
 # would run as BSR and give a different count.
 set(plume_x86_64_v2_flags cx16 lahf_lm popcnt pni sse4_1 sse4_2 ssse3)
 set(plume_x86_64_v3_flags avx avx2 bmi1 bmi2 f16c fma movbe xsave)
-set(plume_x86_64_v4_flags avx512f avx512bw avx512cd avx512dq avx512vl)
 
-# The highest level whose flags this machine's first CPU lists, and in
+# The highest level of v1-v3 whose flags this machine's first CPU lists, and in
 # `<out>_without_lzcnt` whether it lists no LZCNT; v1 where it cannot tell (no
 # /proc/cpuinfo, or a cross build).
 function(plume_host_x86_64_level out)
@@ -32,7 +33,7 @@ function(plume_host_x86_64_level out)
     file(STRINGS /proc/cpuinfo plume_cpu_flags REGEX "^flags[ \t]*:" LIMIT_COUNT 1)
     string(REGEX REPLACE "^flags[ \t]*:" "" plume_cpu_flags "${plume_cpu_flags}")
     separate_arguments(plume_cpu_flags UNIX_COMMAND "${plume_cpu_flags}")
-    foreach(candidate v2 v3 v4)
+    foreach(candidate v2 v3)
       foreach(flag IN LISTS plume_x86_64_${candidate}_flags)
         if(NOT flag IN_LIST plume_cpu_flags)
           set(${out} ${level} PARENT_SCOPE)

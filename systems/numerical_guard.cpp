@@ -29,13 +29,14 @@ bool any_beyond(const float* const (&state)[6], std::size_t n, const GuardLimits
   const float* __restrict vy = state[4];
   const float* __restrict vz = state[5];
   const float position = limits.max_position, speed = limits.max_speed;
-  // & rather than &&: all six tests every time, so the loop has no branch to stop it
-  // vectorising.
+  // The six tests as 0/1 integers combined with &, not && on bools: all six every time, so
+  // the loop has no branch to stop it vectorising.
+  const auto within = [](float a, float limit) { return static_cast<unsigned>(std::fabs(a) <= limit); };
   unsigned bad = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool ok = (std::fabs(x[i]) <= position) & (std::fabs(y[i]) <= position) & (std::fabs(z[i]) <= position) &
-                    (std::fabs(vx[i]) <= speed) & (std::fabs(vy[i]) <= speed) & (std::fabs(vz[i]) <= speed);
-    bad |= ok ? 0u : 1u;
+    const unsigned ok = within(x[i], position) & within(y[i], position) & within(z[i], position) &
+                        within(vx[i], speed) & within(vy[i], speed) & within(vz[i], speed);
+    bad |= ok ^ 1u;
   }
   return bad != 0;
 }

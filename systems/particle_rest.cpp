@@ -24,9 +24,9 @@ std::size_t list_awake(const ParticleSpan& tile, std::span<const Plane> planes,
     const Vec3f& lo = colliders->lo;
     const Vec3f& hi = colliders->hi;
     for (std::size_t i = 0; i < tile.n; ++i) {
-      const bool clear = (tile.x[i] < lo.x()) | (tile.x[i] > hi.x()) | (tile.y[i] < lo.y()) | (tile.y[i] > hi.y()) |
-                         (tile.z[i] < lo.z()) | (tile.z[i] > hi.z());
-      rests[i] &= clear ? 1u : 0u;
+      const auto u = [](bool b) { return static_cast<std::uint32_t>(b); };  // | on 0/1 integers: no branch
+      rests[i] &= u(tile.x[i] < lo.x()) | u(tile.x[i] > hi.x()) | u(tile.y[i] < lo.y()) | u(tile.y[i] > hi.y()) |
+                  u(tile.z[i] < lo.z()) | u(tile.z[i] > hi.z());
     }
   }
   // Then the awake ones listed over it, in place: entry i is read before any write reaches it.

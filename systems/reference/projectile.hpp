@@ -23,7 +23,8 @@ class ProjectileProblem : public ReferenceState {
                     const Eigen::Vector3d& v0)
       : ReferenceState(6), g_(gravity), b_(drag), x0_(x0), v0_(v0) {
     if (!(drag > 0.0)) throw std::invalid_argument("ProjectileProblem needs a positive drag coefficient");
-    x_ << x0, v0;
+    x_.head<3>() = x0;
+    x_.tail<3>() = v0;
   }
 
   void derivative(State& dx) const {
@@ -40,7 +41,8 @@ class ProjectileProblem : public ReferenceState {
     const Eigen::Vector3d terminal = g_ / b_;
     const double relaxed = -std::expm1(-b_ * t);  // 1 - e^{-bt}
     State x(6);
-    x << x0_ + terminal * t + (v0_ - terminal) * (relaxed / b_), terminal + (v0_ - terminal) * std::exp(-b_ * t);
+    x.head<3>() = x0_ + terminal * t + (v0_ - terminal) * (relaxed / b_);
+    x.tail<3>() = terminal + (v0_ - terminal) * std::exp(-b_ * t);
     return x;
   }
 

@@ -79,7 +79,7 @@ TEST(FramePipeline, AFailedJobStopsTheClipWithItsError) {
   const auto clip = [&] {
     FramePipeline pipeline(2, 2);
     for (int f = 0; f < 8; ++f) {
-      pipeline.submit(image, [f, &done](const Image&) {
+      pipeline.submit(image, [f](const Image&) {
         if (f == 3) throw std::runtime_error("cannot write frame 3");
       });
       done.push_back(f);
