@@ -40,7 +40,7 @@ struct EigenAlgebra {
   // time; longer rows go entry by entry. Either way y may be x or one of the k.
   static void combine_n(State& y, const State& x, double h, std::span<const double> a,
                         std::span<const State* const> k) {
-    if (a.size() >= 1 && a.size() <= kUnrolledTerms) return kUnrolled[a.size() - 1](y, x, h, a, k);
+    if (combine_fixed_count(y, x, h, a, k, std::make_index_sequence<kUnrolledTerms>{})) return;
     for (Eigen::Index i = 0; i < x.size(); ++i) {
       Scalar sum = 0;
       for (std::size_t j = 0; j < a.size(); ++j) sum += Scalar(a[j]) * (*k[j])[i];
@@ -91,10 +91,13 @@ struct EigenAlgebra {
     }(std::make_index_sequence<M>{});
   }
 
-  using Combination = void (*)(State&, const State&, double, std::span<const double>, std::span<const State* const>);
-  static constexpr std::array<Combination, kUnrolledTerms> kUnrolled = []<std::size_t... M>(std::index_sequence<M...>) {
-    return std::array<Combination, kUnrolledTerms>{&combine_unrolled<M + 1>...};
-  }(std::make_index_sequence<kUnrolledTerms>{});
+  // The unrolled combination for a.size() terms, if there is one. Direct calls, not a table
+  // of pointers, so that a caller's loop can inline them (a flattened solver loop does).
+  template <std::size_t... M>
+  static bool combine_fixed_count(State& y, const State& x, double h, std::span<const double> a,
+                                  std::span<const State* const> k, std::index_sequence<M...>) {
+    return ((a.size() == M + 1 ? (combine_unrolled<M + 1>(y, x, h, a, k), true) : false) || ...);
+  }
 
   template <class V>
   static auto segment(V& v, Part p) {

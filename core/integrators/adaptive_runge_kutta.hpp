@@ -117,7 +117,7 @@ AdaptiveResult integrate_adaptive(const ButcherTableau& pair, S& sys, double t_e
   detail::check(pair, o);
   const std::size_t stages = pair.stages();
   const bool fsal = pair.first_same_as_last();
-  const double exponent = -1.0 / (std::min(pair.order, pair.embedded_order) + 1);
+  const float exponent = -1.0f / float(std::min(pair.order, pair.embedded_order) + 1);
   const double atol = o.absolute_tolerance, rtol = o.relative_tolerance;
 
   auto& x0 = w.state(0, sys);
@@ -174,14 +174,18 @@ AdaptiveResult integrate_adaptive(const ButcherTableau& pair, S& sys, double t_e
       sys.derivative(w.state(3 + i, sys));
     }
     result.derivative_evaluations += stages - 1;
-    A::combine_n(y, x0, h, pair.b, k);
+    // A first-same-as-last pair's last stage was taken at the solution itself (its row of A
+    // is b, and b's last weight is 0), so y already holds x0 + h sum_j b_j k_j.
+    if (!fsal) A::combine_n(y, x0, h, pair.b, k);
     A::combine_n(z1, x0, h, *pair.b_hat, k);
     const double err = A::error_ratio(y, z1, x0, atol, rtol);
     // err is NaN when the stages overflowed: reject and shrink as much as allowed.
+    // The factor in float: a controller needs it to a few digits, and powf costs a
+    // fraction of pow (an err beyond float's range gives 0 or inf, which the clamp bounds).
     double factor = err == 0.0 ? o.max_factor
                                : std::isnan(err) ? o.min_factor
-                                                 : std::clamp(o.safety * std::pow(err, exponent), o.min_factor,
-                                                              o.max_factor);
+                                                 : std::clamp(o.safety * double(std::pow(float(err), exponent)),
+                                                              o.min_factor, o.max_factor);
     if (err <= 1.0) {
       ++result.accepted;
       t = last ? t_end : t + h;

@@ -123,6 +123,15 @@ template <class System, class Step>
   for (; taken < steps; ++taken) one_step(sys, h, w);
 }
 
+// An adaptive run flattened likewise: Odeint's controlled stepper is header-only and
+// inlined into its loop, so Plume's controller loop is given the same treatment.
+template <class System>
+[[gnu::noinline, gnu::flatten]] AdaptiveResult run_flattened_adaptive(const ButcherTableau& pair, System& sys,
+                                                                      double t_end, const AdaptiveOptions& options,
+                                                                      SolverWorkspace<typename System::State>& w) {
+  return integrate_adaptive(pair, sys, t_end, options, w);
+}
+
 // The workspace of the explicit runs on one problem, fixed-step and adaptive, kept between
 // runs as a game keeps its solver's between frames: it holds only stage states, which every
 // step writes before it reads them, so a run's result does not depend on the runs before
@@ -166,7 +175,7 @@ RunOutcome run_problem(Problem problem, const AccuracyMethod& method, const RunS
         AdaptiveOptions options;
         options.absolute_tolerance = options.relative_tolerance = settings.tolerance;
         options.max_steps = kMaxAdaptiveSteps;
-        const AdaptiveResult r = integrate_adaptive(method.tableau, counted, settings.t_end, options, kept);
+        const AdaptiveResult r = run_flattened_adaptive(method.tableau, counted, settings.t_end, options, kept);
         out.steps = r.accepted;
         out.rejected = r.rejected;
         finished = r.status == AdaptiveStatus::reached_end;
