@@ -10,8 +10,8 @@
 namespace plume {
 namespace {
 
-using Vec3Map = Eigen::Map<Eigen::Vector3d>;
-using ConstVec3Map = Eigen::Map<const Eigen::Vector3d>;
+using Row = FloatBlockMatrix::Row;
+using Block = FloatBlockMatrix::Block;
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 // The last level is factorised densely each step: 48 block rows are a 144 x 144 matrix,
@@ -23,12 +23,12 @@ constexpr std::size_t kMaxLevels = 10;
 // Block Jacobi smoothing weight: below 2 / lambda_max(D^-1 A) (at most about 2 for a spring
 // mesh's matrix), so the smoother contracts every error in the A-norm and the V-cycle stays
 // positive definite; of 0.4 to 1.0, 0.8 took the fewest iterations on the W4 cloth.
-constexpr double kSmoothing = 0.8;
+constexpr float kSmoothing = 0.8f;
 // Unsmoothed aggregation's piecewise-constant coarse velocities fit smooth error only in
 // steps, so the coarse correction falls short of the error it aims at; lengthening it by
 // 1.5 (below 2, where the two-level cycle would stop contracting) cut the 64 x 64 cloth's
 // iterations from 44 to 36 a step (29 to 25 with the W-cycle).
-constexpr double kCoarseScale = 1.5;
+constexpr float kCoarseScale = 1.5f;
 // Block rows a task, as in the block-sparse product: ~50 us of work.
 constexpr std::size_t kRowGrain = 512;
 // Aggregates a task in the Galerkin sum and the restriction: ~a dozen rows each.
@@ -37,30 +37,28 @@ constexpr std::size_t kAggregateGrain = 48;
 }  // namespace
 
 void AggregationMultigrid::build(const BlockSparseMatrix& fine, std::vector<std::uint8_t> strong) {
+  fine_ = &fine;
   levels_.clear();
-  levels_.reserve(kMaxLevels);  // the levels point at their own matrices: they must not move
+  levels_.reserve(kMaxLevels);
   levels_.emplace_back();
-  levels_[0].matrix = &fine;
+  levels_[0].matrix.set_pattern(fine);
   levels_[0].strong = std::move(strong);
-  while (levels_.back().matrix->rows() > kCoarsestRows && levels_.size() < kMaxLevels) {
+  while (levels_.back().matrix.rows() > kCoarsestRows && levels_.size() < kMaxLevels) {
     Level next;
     coarsen(levels_.back(), next);
-    if (next.own.rows() * 5 > levels_.back().matrix->rows() * 4) break;  // no longer coarsening: stop here
+    if (next.matrix.rows() * 5 > levels_.back().matrix.rows() * 4) break;  // no longer coarsening: stop here
     levels_.push_back(std::move(next));
-    levels_.back().matrix = &levels_.back().own;
   }
   for (std::size_t k = 0; k < levels_.size(); ++k) {
     Level& level = levels_[k];
-    const auto n = static_cast<Eigen::Index>(3 * level.matrix->rows());
-    level.inverse_diagonal.assign(level.matrix->rows(), Eigen::Matrix3d::Identity());
-    level.r.setZero(n);
-    level.z.setZero(n);
-    level.w.setZero(n);
-    level.r_first.setZero(n);
-    level.z_first.setZero(n);
+    const std::size_t rows = level.matrix.rows();
+    level.inverse_diagonal.assign(rows, Block::Identity());
+    for (std::vector<Row>* v : {&level.r, &level.z, &level.w, &level.r_first, &level.z_first}) v->assign(rows, Row::Zero());
     if (k + 1 == levels_.size()) {
       level.aggregate_of.clear();
+      const auto n = static_cast<Eigen::Index>(3 * rows);
       coarsest_.setZero(n, n);
+      coarsest_solution_.setZero(n);
       // Factors the identity once, so the factor's storage is sized and its state set
       // before any step (Eigen's LLT(n) leaves its status unset).
       coarsest_factor_.compute(Eigen::MatrixXd::Identity(n, n));
@@ -71,7 +69,7 @@ void AggregationMultigrid::build(const BlockSparseMatrix& fine, std::vector<std:
 // Greedy aggregation of the level's rows by the matrix graph, then the next level's pattern
 // (an aggregate couples the aggregates of its members' neighbours) and each block's place in it.
 void AggregationMultigrid::coarsen(Level& level, Level& next) {
-  const BlockSparseMatrix& a = *level.matrix;
+  const FloatBlockMatrix& a = level.matrix;
   const std::size_t n = a.rows();
   std::vector<std::uint32_t>& aggregate_of = level.aggregate_of;
   aggregate_of.assign(n, kNone);
@@ -118,24 +116,24 @@ void AggregationMultigrid::coarsen(Level& level, Level& next) {
     std::sort(columns[g].begin(), columns[g].end());
     columns[g].erase(std::unique(columns[g].begin(), columns[g].end()), columns[g].end());
   }
-  next.own.set_pattern(count, [&](std::size_t g) { return std::span<const std::uint32_t>(columns[g]); });
+  next.matrix.set_pattern(count, [&](std::size_t g) { return std::span<const std::uint32_t>(columns[g]); });
 
   level.coarse_block.assign(a.column.size(), 0);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t g = aggregate_of[i];
-    const auto* first = next.own.column.data() + next.own.row_start[g];
-    const auto* last = next.own.column.data() + next.own.row_start[g + 1];
+    const auto* first = next.matrix.column.data() + next.matrix.row_start[g];
+    const auto* last = next.matrix.column.data() + next.matrix.row_start[g + 1];
     for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
       level.coarse_block[k] = static_cast<std::uint32_t>(std::lower_bound(first, last, aggregate_of[a.column[k]]) -
-                                                         next.own.column.data());
+                                                         next.matrix.column.data());
     }
   }
 }
 
 // A_c = P^T A P: each aggregate's row of blocks sums its members' blocks, in member order.
 void AggregationMultigrid::galerkin(const Level& level, Level& next) {
-  const BlockSparseMatrix& a = *level.matrix;
-  BlockSparseMatrix& c = next.own;
+  const FloatBlockMatrix& a = level.matrix;
+  FloatBlockMatrix& c = next.matrix;
   parallel_blocks(c.rows(), kAggregateGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t g = begin; g < end; ++g) {
       for (std::uint32_t k = c.row_start[g]; k < c.row_start[g + 1]; ++k) c.blocks[k].setZero();
@@ -147,23 +145,32 @@ void AggregationMultigrid::galerkin(const Level& level, Level& next) {
   });
 }
 
+// The fine values in single precision, each level's sums of them, the inverse diagonal
+// blocks (inverted in double) and the coarsest level's dense factor.
 void AggregationMultigrid::update() {
-  for (std::size_t k = 0; k < levels_.size(); ++k) {
-    Level& level = levels_[k];
-    if (k + 1 < levels_.size()) galerkin(level, levels_[k + 1]);
-  }
+  if (levels_.empty()) return;
+  const BlockSparseMatrix& fine = *fine_;
+  FloatBlockMatrix& top = levels_[0].matrix;
+  parallel_blocks(fine.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::uint32_t k = fine.row_start[begin]; k < fine.row_start[end]; ++k) top.blocks[k] = FloatBlockMatrix::padded(fine.blocks[k]);
+  });
+  for (std::size_t k = 0; k + 1 < levels_.size(); ++k) galerkin(levels_[k], levels_[k + 1]);
   for (std::size_t k = 0; k + 1 < levels_.size(); ++k) {
     Level& level = levels_[k];
-    const BlockSparseMatrix& a = *level.matrix;
+    const FloatBlockMatrix& a = level.matrix;
     parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) level.inverse_diagonal[i] = a.blocks[a.diagonal[i]].inverse();
+      for (std::size_t i = begin; i < end; ++i) {
+        const Eigen::Matrix3d d = a.blocks[a.diagonal[i]].topRows<3>().cast<double>();
+        level.inverse_diagonal[i] = FloatBlockMatrix::padded(d.inverse());
+      }
     });
   }
-  if (levels_.empty()) return;
-  const BlockSparseMatrix& last = *levels_.back().matrix;
+  // The last level's dense matrix: from the double blocks when it is the fine level itself.
+  const FloatBlockMatrix& last = levels_.back().matrix;
   for (std::size_t i = 0; i < last.rows(); ++i) {
     for (std::uint32_t k = last.row_start[i]; k < last.row_start[i + 1]; ++k) {
-      coarsest_.block<3, 3>(static_cast<Eigen::Index>(3 * i), static_cast<Eigen::Index>(3 * last.column[k])) = last.blocks[k];
+      coarsest_.block<3, 3>(static_cast<Eigen::Index>(3 * i), static_cast<Eigen::Index>(3 * last.column[k])) =
+          levels_.size() == 1 ? fine.blocks[k] : Eigen::Matrix3d(last.blocks[k].topRows<3>().cast<double>());
     }
   }
   coarsest_factor_.compute(coarsest_);
@@ -171,37 +178,56 @@ void AggregationMultigrid::update() {
 
 void AggregationMultigrid::apply(const double* r, double* z) {
   if (levels_.empty()) return;
+  if (levels_.size() == 1) {
+    const auto n = static_cast<Eigen::Index>(coarsest_solution_.size());
+    Eigen::Map<Eigen::VectorXd>(z, n) = coarsest_factor_.solve(Eigen::Map<const Eigen::VectorXd>(r, n));
+    return;
+  }
   Level& top = levels_[0];
-  std::copy(r, r + top.r.size(), top.r.data());
+  for (std::size_t i = 0; i < top.r.size(); ++i) {
+    top.r[i] = Row(static_cast<float>(r[3 * i]), static_cast<float>(r[3 * i + 1]), static_cast<float>(r[3 * i + 2]), 0.0f);
+  }
   cycle(0);
-  std::copy(top.z.data(), top.z.data() + top.z.size(), z);
+  for (std::size_t i = 0; i < top.z.size(); ++i) {
+    for (int c = 0; c < 3; ++c) z[3 * i + c] = top.z[i][c];
+  }
+}
+
+// z = A^-1 r on the last level, by its dense factor in double.
+void AggregationMultigrid::solve_coarsest(Level& level) {
+  for (std::size_t i = 0; i < level.r.size(); ++i) {
+    coarsest_solution_.segment<3>(static_cast<Eigen::Index>(3 * i)) = level.r[i].head<3>().cast<double>();
+  }
+  coarsest_factor_.solveInPlace(coarsest_solution_);
+  for (std::size_t i = 0; i < level.z.size(); ++i) {
+    level.z[i] << coarsest_solution_.segment<3>(static_cast<Eigen::Index>(3 * i)).cast<float>(), 0.0f;
+  }
 }
 
 // The V-cycle from level k down, for level k's r into its z.
 void AggregationMultigrid::cycle(std::size_t k) {
   Level& level = levels_[k];
-  const BlockSparseMatrix& a = *level.matrix;
   if (k + 1 == levels_.size()) {
-    level.z = level.r;
-    coarsest_factor_.solveInPlace(level.z);
+    solve_coarsest(level);
     return;
   }
+  const FloatBlockMatrix& a = level.matrix;
   Level& next = levels_[k + 1];
-  const double* r = level.r.data();
-  double* w = level.w.data();
+  const Row* r = level.r.data();
+  Row* w = level.w.data();
   // Pre-smoothing from zero: w = s D^-1 r.
   parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) Vec3Map(w + 3 * i) = kSmoothing * (level.inverse_diagonal[i] * ConstVec3Map(r + 3 * i));
+    for (std::size_t i = begin; i < end; ++i) w[i] = kSmoothing * FloatBlockMatrix::times(level.inverse_diagonal[i], r[i]);
   });
   // Restriction of the residual: r_c = P^T (r - A w).
-  parallel_blocks(next.matrix->rows(), kAggregateGrain, [&](std::size_t begin, std::size_t end) {
+  parallel_blocks(next.matrix.rows(), kAggregateGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t g = begin; g < end; ++g) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      Row sum = Row::Zero();
       for (std::uint32_t m = level.member_start[g]; m < level.member_start[g + 1]; ++m) {
         const std::uint32_t i = level.members[m];
-        sum += ConstVec3Map(r + 3 * i) - a.row_times(i, w);
+        sum += r[i] - a.row_times(i, w);
       }
-      next.r.segment<3>(static_cast<Eigen::Index>(3 * g)) = sum;
+      next.r[g] = sum;
     }
   });
   cycle(k + 1);
@@ -209,31 +235,25 @@ void AggregationMultigrid::cycle(std::size_t k) {
     // W-cycle: a second cycle on the next level's residual, z_c += B (r_c - A_c z_c). The
     // coarse levels are a fifth of the work and less, and their second pass took the W4
     // cloth from 36 to 25 iterations a step.
-    const BlockSparseMatrix& c = *next.matrix;
+    const FloatBlockMatrix& c = next.matrix;
     next.r_first = next.r;
     next.z_first = next.z;
     parallel_blocks(c.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        next.r.segment<3>(static_cast<Eigen::Index>(3 * i)) =
-            next.r_first.segment<3>(static_cast<Eigen::Index>(3 * i)) - c.row_times(i, next.z_first.data());
-      }
+      for (std::size_t i = begin; i < end; ++i) next.r[i] = next.r_first[i] - c.row_times(i, next.z_first.data());
     });
     cycle(k + 1);
-    next.z += next.z_first;
+    for (std::size_t i = 0; i < next.z.size(); ++i) next.z[i] += next.z_first[i];
   }
   // Prolongation, in place (each row reads only its own aggregate): u = w + s P z_c.
-  const double* coarse = next.z.data();
+  const Row* coarse = next.z.data();
   parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      Vec3Map(w + 3 * i) += kCoarseScale * ConstVec3Map(coarse + 3 * std::size_t{level.aggregate_of[i]});
-    }
+    for (std::size_t i = begin; i < end; ++i) w[i] += kCoarseScale * coarse[level.aggregate_of[i]];
   });
   // Post-smoothing: z = u + s D^-1 (r - A u).
-  double* z = level.z.data();
+  Row* z = level.z.data();
   parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      Vec3Map(z + 3 * i) = ConstVec3Map(w + 3 * i) +
-                           kSmoothing * (level.inverse_diagonal[i] * (ConstVec3Map(r + 3 * i) - a.row_times(i, w)));
+      z[i] = w[i] + kSmoothing * FloatBlockMatrix::times(level.inverse_diagonal[i], r[i] - a.row_times(i, w));
     }
   });
 }

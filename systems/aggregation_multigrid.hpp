@@ -20,6 +20,10 @@
 // lengthens the piecewise-constant correction), and z += w D^-1 (r - A z) (post-smoothing,
 // the pre-smoothing's adjoint). M^-1 is then a fixed symmetric positive definite operator,
 // as conjugate gradient needs.
+// The levels, the fine one included, are kept and cycled in single precision
+// (float_block_matrix.hpp): the cycle is bound by its block products, which take a third of
+// the instructions in float SIMD, and conjugate gradient still solves the double system. A
+// system small enough for one level is solved by its dense factor, in double.
 // Every loop writes disjoint rows in a fixed order, so the result does not depend on the
 // thread count; the levels' storage is sized when built, so a step allocates nothing.
 #include <Eigen/Cholesky>
@@ -31,6 +35,7 @@
 
 #include "systems/block_preconditioner.hpp"
 #include "systems/block_sparse_matrix.hpp"
+#include "systems/float_block_matrix.hpp"
 
 namespace plume {
 
@@ -46,27 +51,31 @@ class AggregationMultigrid final : public BlockPreconditioner {
   [[nodiscard]] std::size_t levels() const noexcept { return levels_.size(); }
 
  private:
+  using Row = FloatBlockMatrix::Row;
+
   struct Level {
-    const BlockSparseMatrix* matrix = nullptr;  // the fine matrix, or `own` below it
-    BlockSparseMatrix own;
+    FloatBlockMatrix matrix;
     std::vector<std::uint8_t> strong;  // per block: aggregates follow it (empty: every block)
-    std::vector<Eigen::Matrix3d> inverse_diagonal;
+    std::vector<FloatBlockMatrix::Block> inverse_diagonal;
     // Towards the next level (empty on the last).
     std::vector<std::uint32_t> aggregate_of;  // row -> next level's row
     std::vector<std::uint32_t> member_start;  // next level's row -> first of its members
     std::vector<std::uint32_t> members;       // rows, grouped by aggregate, ascending
     std::vector<std::uint32_t> coarse_block;  // block -> the next level's block it adds to
-    Eigen::VectorXd r, z, w;                  // this level's right-hand side, solution, scratch
-    Eigen::VectorXd r_first, z_first;         // the first cycle's, in a W-cycle
+    std::vector<Row> r, z, w;                 // this level's right-hand side, solution, scratch
+    std::vector<Row> r_first, z_first;        // the first cycle's, in a W-cycle
   };
 
   void coarsen(Level& level, Level& next);
   void galerkin(const Level& level, Level& next);
   void cycle(std::size_t k);
+  void solve_coarsest(Level& level);
 
+  const BlockSparseMatrix* fine_ = nullptr;
   std::vector<Level> levels_;
   Eigen::MatrixXd coarsest_;
   Eigen::LLT<Eigen::MatrixXd> coarsest_factor_;
+  Eigen::VectorXd coarsest_solution_;
 };
 
 }  // namespace plume

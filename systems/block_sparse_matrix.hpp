@@ -13,32 +13,19 @@
 #include <cstdint>
 #include <vector>
 
+#include "systems/block_pattern.hpp"
+
 namespace plume {
 
-struct BlockSparseMatrix {
+struct BlockSparseMatrix : BlockPattern {
   using Block = Eigen::Matrix3d;
 
-  std::vector<std::uint32_t> row_start;  // block row -> its first block; rows() + 1 entries
-  std::vector<std::uint32_t> column;     // block -> its block column, ascending along a row
-  std::vector<std::uint32_t> diagonal;   // block row -> index of its diagonal block
   std::vector<Block> blocks;
 
-  [[nodiscard]] std::size_t rows() const noexcept { return diagonal.size(); }
-
-  // Sets the pattern from each block row's sorted, distinct columns (the row's own among
-  // them) and zeroes the blocks. columns_of(i) returns a range of std::uint32_t.
+  // Sets the pattern (BlockPattern::set_pattern) and zeroes the blocks.
   template <class ColumnsOf>
   void set_pattern(std::size_t rows, ColumnsOf&& columns_of) {
-    row_start.assign(1, 0);
-    column.clear();
-    diagonal.assign(rows, 0);
-    for (std::size_t i = 0; i < rows; ++i) {
-      for (std::uint32_t j : columns_of(i)) {
-        if (j == i) diagonal[i] = static_cast<std::uint32_t>(column.size());
-        column.push_back(j);
-      }
-      row_start.push_back(static_cast<std::uint32_t>(column.size()));
-    }
+    BlockPattern::set_pattern(rows, columns_of);
     blocks.assign(column.size(), Block::Zero());
   }
 
