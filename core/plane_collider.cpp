@@ -29,6 +29,23 @@ void classify_kernel(const Plane& plane, std::size_t n, const float* __restrict 
 // Particles are tested for contact a group at a time: 16 floats are four SSE vectors.
 constexpr std::size_t kGroup = 16;
 
+// group(begin, count) over [0, n) in groups of kGroup. Full groups, all but a pool's last,
+// run with their count known: their loops unroll and the copies back become plain stores.
+template <class Group>
+[[gnu::always_inline]] inline void for_each_group(std::size_t n, Group&& group) {
+  std::size_t begin = 0;
+  for (; begin + kGroup <= n; begin += kGroup) group(begin, kGroup);
+  if (begin < n) group(begin, n - begin);
+}
+
+// A group's results, selected into a buffer, back to the six state columns. Stored straight
+// back, x[i] = selected ? a : x[i] rewrites x[i]'s own value on one side, the compiler makes
+// that a conditional store, and a loop with one does not vectorise.
+[[gnu::always_inline]] inline void store_group(const float (&out)[6][kGroup], float* const (&columns)[6],
+                                               std::size_t begin, std::size_t count) noexcept {
+  for (std::size_t c = 0; c < 6; ++c) std::copy(out[c], out[c] + count, columns[c] + begin);
+}
+
 // Frictionless planes get their own instance, without the square root and the division.
 template <bool kFriction>
 unsigned collide_kernel(const Plane& plane, std::size_t n, const std::uint32_t* __restrict contact,
@@ -41,10 +58,8 @@ unsigned collide_kernel(const Plane& plane, std::size_t n, const std::uint32_t* 
   [[maybe_unused]] const float mu = plane.friction;
   const auto distance = [&](std::size_t i) { return (x[i] - px) * nx + (y[i] - py) * ny + (z[i] - pz) * nz; };
   unsigned touched = 0;
-  // The particles [group, group + count), count <= kGroup. The response's results go to a
-  // buffer first: stored straight back, x[i] = behind ? on_x : xi rewrites x[i]'s own value
-  // on one side, the compiler makes that a conditional store, and a loop with one does not
-  // vectorise.
+  float* const columns[6] = {x, y, z, vxs, vys, vzs};
+  // The particles [group, group + count), count <= kGroup, through a buffer (store_group).
   const auto collide_group = [&](std::size_t group, std::size_t count) __attribute__((always_inline)) {
     // Most groups have no particle near the plane: a vectorised test of the whole group
     // skips them, and their stores, at the cost of computing d twice where one is near.
@@ -89,14 +104,9 @@ unsigned collide_kernel(const Plane& plane, std::size_t n, const std::uint32_t* 
       out[4][g] = respond ? ry : vy;
       out[5][g] = respond ? rz : vz;
     }
-    float* const columns[6] = {x, y, z, vxs, vys, vzs};
-    for (std::size_t c = 0; c < 6; ++c) std::copy(out[c], out[c] + count, columns[c] + group);
+    store_group(out, columns, group, count);
   };
-  // Full groups, all but a pool's last, run with their count known: their loops unroll and
-  // the copies back become plain stores.
-  std::size_t group = 0;
-  for (; group + kGroup <= n; group += kGroup) collide_group(group, kGroup);
-  if (group < n) collide_group(group, n - group);
+  for_each_group(n, collide_group);
   return touched;
 }
 
@@ -115,6 +125,7 @@ void hold_kernel(std::size_t n, const std::uint32_t* __restrict contact, float* 
   // As in collide_kernel: a vectorised test skips the groups where nothing is held (most,
   // outside a settled layer), and the selects of a group with a held particle go through a
   // buffer, so that neither loop has a conditional store.
+  float* const columns[6] = {x, y, z, vx, vy, vz};
   const auto hold_group = [&](std::size_t group, std::size_t count) __attribute__((always_inline)) {
     std::uint32_t any_held = 0;
     for (std::size_t i = group; i < group + count; ++i) any_held |= held(i);
@@ -130,12 +141,9 @@ void hold_kernel(std::size_t n, const std::uint32_t* __restrict contact, float* 
       out[4][g] = h ? 0.0f : vy[i];
       out[5][g] = h ? 0.0f : vz[i];
     }
-    float* const columns[6] = {x, y, z, vx, vy, vz};
-    for (std::size_t c = 0; c < 6; ++c) std::copy(out[c], out[c] + count, columns[c] + group);
+    store_group(out, columns, group, count);
   };
-  std::size_t group = 0;
-  for (; group + kGroup <= n; group += kGroup) hold_group(group, kGroup);
-  if (group < n) hold_group(group, n - group);
+  for_each_group(n, hold_group);
 }
 
 }  // namespace

@@ -12,12 +12,20 @@
 namespace plume {
 namespace {
 
-// 1 where particle i is bad. Written so that NaN fails the comparisons: !(|a| <= limit).
+// 1 where a particle's position and velocity are within the limits, 0 where not; NaN fails
+// the comparisons, !(|a| <= limit). The six tests are 0/1 integers combined with &, not &&
+// on bools: all six every time, so a loop over particles has no branch to stop it
+// vectorising.
+unsigned within_limits(float x, float y, float z, float vx, float vy, float vz, const GuardLimits& limits) noexcept {
+  const auto within = [](float a, float limit) { return static_cast<unsigned>(std::fabs(a) <= limit); };
+  return within(x, limits.max_position) & within(y, limits.max_position) & within(z, limits.max_position) &
+         within(vx, limits.max_speed) & within(vy, limits.max_speed) & within(vz, limits.max_speed);
+}
+
 bool bad(const ParticlePool& pool, const GuardLimits& limits, std::size_t i) {
-  const auto within = [&](Attribute a, float limit) { return std::fabs(pool.column(a)[i]) <= limit; };
-  return !(within(Attribute::px, limits.max_position) && within(Attribute::py, limits.max_position) &&
-           within(Attribute::pz, limits.max_position) && within(Attribute::vx, limits.max_speed) &&
-           within(Attribute::vy, limits.max_speed) && within(Attribute::vz, limits.max_speed));
+  const auto at = [&](Attribute a) { return pool.column(a)[i]; };
+  return within_limits(at(Attribute::px), at(Attribute::py), at(Attribute::pz), at(Attribute::vx), at(Attribute::vy),
+                       at(Attribute::vz), limits) == 0;
 }
 
 // Any bad particle of n in the state columns x, y, z, vx, vy, vz.
@@ -28,16 +36,8 @@ bool any_beyond(const float* const (&state)[6], std::size_t n, const GuardLimits
   const float* __restrict vx = state[3];
   const float* __restrict vy = state[4];
   const float* __restrict vz = state[5];
-  const float position = limits.max_position, speed = limits.max_speed;
-  // The six tests as 0/1 integers combined with &, not && on bools: all six every time, so
-  // the loop has no branch to stop it vectorising.
-  const auto within = [](float a, float limit) { return static_cast<unsigned>(std::fabs(a) <= limit); };
   unsigned bad = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const unsigned ok = within(x[i], position) & within(y[i], position) & within(z[i], position) &
-                        within(vx[i], speed) & within(vy[i], speed) & within(vz[i], speed);
-    bad |= ok ^ 1u;
-  }
+  for (std::size_t i = 0; i < n; ++i) bad |= within_limits(x[i], y[i], z[i], vx[i], vy[i], vz[i], limits) ^ 1u;
   return bad != 0;
 }
 

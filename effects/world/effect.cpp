@@ -38,6 +38,13 @@ void Effect::measure_phases(bool on) {
   }
 }
 
+void Effect::guard_steps(const GuardLimits& limits) {
+  guard_ = limits;
+  for (EffectLayer& layer : layers_) {
+    if (layer.system) layer.system->set_guard(limits);
+  }
+}
+
 void Effect::report_contacts(std::size_t budget) {
   reported_contacts_ = budget;
   for (EffectLayer& layer : layers_) {
@@ -59,6 +66,7 @@ void Effect::allocate() {
     layer.system->keep_deaths(layer.blueprint.death_burst.has_value());
     keep_contacts(layer);
     layer.system->measure_phases(measuring_);
+    if (guard_) layer.system->set_guard(*guard_);
   }
   stage_ = Stage::running;
 }

@@ -86,6 +86,9 @@ class Effect {
   void cap_particles(std::size_t most);
   // Measure per-phase timings of every layer (from now on, and for pools allocated later).
   void measure_phases(bool on);
+  // Every layer's step checks its particles against `limits` (ParticleSystem::set_guard),
+  // from now on and for pools allocated later.
+  void guard_steps(const GuardLimits& limits);
   // Keep at least `budget` impacts a step in every layer that collides (from now on, and for
   // pools allocated later), for the host's collision events; a layer's "on_collision" may
   // keep more. Call before the first step.
@@ -144,6 +147,7 @@ class Effect {
   bool fixed_set_ = false;  // "particles", "cloth", "jello": no emitters, never reused
   bool reusable_ = false;
   bool measuring_ = false;
+  std::optional<GuardLimits> guard_;
   std::size_t reported_contacts_ = 0;  // report_contacts' budget
   std::uint64_t budget_limited_ = 0;
   std::uint64_t spawned_ = 0;

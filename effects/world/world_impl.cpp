@@ -109,6 +109,7 @@ WorldImpl::WorldImpl(SceneData scene, WorldOptions options)
     Effect effect = build_effect(description, context);
     if (slot.rules.max_particles != 0) effect.cap_particles(slot.rules.max_particles);
     effect.measure_phases(options_.measure_phases);
+    effect.guard_steps(guard_.limits);
     effect.report_contacts(collision_budget_);
     for (const EffectLayer& layer : effect.layers()) {
       std::vector<std::uint32_t>& ends = slot.spring_ends.emplace_back();
@@ -206,6 +207,7 @@ WorldImpl::Template& WorldImpl::add_template(EffectSpec description) {
                                   " effect is a fixed set built with the scene, not an emitter");
     }
     instance.measure_phases(options_.measure_phases);
+    instance.guard_steps(guard_.limits);
     instance.report_contacts(collision_budget_);
     add_slot(std::move(instance), Slot{rules, 0, false, false});
   }
@@ -368,9 +370,6 @@ void WorldImpl::step_effect(std::size_t s, std::uint64_t& allowance, StepLook lo
   }
   const std::uint64_t overflowed = effect.overflowed();
   const std::uint64_t limited = effect.budget_limited();
-  for (std::size_t layer = 0; layer < effect.layers().size(); ++layer) {
-    if (ParticleSystem* system = effect.system(layer)) system->set_guard(guard_.limits);
-  }
   effect.step(integrator_, h, allowance, look);
   slot.look_deferred = look == StepLook::defer;
   collect_collisions(s);
