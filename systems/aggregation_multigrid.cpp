@@ -183,14 +183,7 @@ void AggregationMultigrid::apply(const double* r, double* z) {
     Eigen::Map<Eigen::VectorXd>(z, n) = coarsest_factor_.solve(Eigen::Map<const Eigen::VectorXd>(r, n));
     return;
   }
-  Level& top = levels_[0];
-  for (std::size_t i = 0; i < top.r.size(); ++i) {
-    top.r[i] = Row(static_cast<float>(r[3 * i]), static_cast<float>(r[3 * i + 1]), static_cast<float>(r[3 * i + 2]), 0.0f);
-  }
-  cycle(0);
-  for (std::size_t i = 0; i < top.z.size(); ++i) {
-    for (int c = 0; c < 3; ++c) z[3 * i + c] = top.z[i][c];
-  }
+  cycle(0, r, z);
 }
 
 // z = A^-1 r on the last level, by its dense factor in double.
@@ -204,8 +197,9 @@ void AggregationMultigrid::solve_coarsest(Level& level) {
   }
 }
 
-// The V-cycle from level k down, for level k's r into its z.
-void AggregationMultigrid::cycle(std::size_t k) {
+// The V-cycle from level k down, for level k's r into its z. On the fine level, r comes from
+// `fine_r` and z goes to `fine_z` (doubles, three a row), converted in the smoothing passes.
+void AggregationMultigrid::cycle(std::size_t k, const double* fine_r, double* fine_z) {
   Level& level = levels_[k];
   if (k + 1 == levels_.size()) {
     solve_coarsest(level);
@@ -213,11 +207,17 @@ void AggregationMultigrid::cycle(std::size_t k) {
   }
   const FloatBlockMatrix& a = level.matrix;
   Level& next = levels_[k + 1];
-  const Row* r = level.r.data();
+  Row* r = level.r.data();
   Row* w = level.w.data();
   // Pre-smoothing from zero: w = s D^-1 r.
   parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) w[i] = kSmoothing * FloatBlockMatrix::times(level.inverse_diagonal[i], r[i]);
+    for (std::size_t i = begin; i < end; ++i) {
+      if (fine_r) {
+        const double* in = fine_r + 3 * i;
+        r[i] = Row(static_cast<float>(in[0]), static_cast<float>(in[1]), static_cast<float>(in[2]), 0.0f);
+      }
+      w[i] = kSmoothing * FloatBlockMatrix::times(level.inverse_diagonal[i], r[i]);
+    }
   });
   // Restriction of the residual: r_c = P^T (r - A w).
   parallel_blocks(next.matrix.rows(), kAggregateGrain, [&](std::size_t begin, std::size_t end) {
@@ -253,7 +253,12 @@ void AggregationMultigrid::cycle(std::size_t k) {
   Row* z = level.z.data();
   parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      z[i] = w[i] + kSmoothing * FloatBlockMatrix::times(level.inverse_diagonal[i], r[i] - a.row_times(i, w));
+      const Row zi = w[i] + kSmoothing * FloatBlockMatrix::times(level.inverse_diagonal[i], r[i] - a.row_times(i, w));
+      if (fine_z) {
+        for (int c = 0; c < 3; ++c) fine_z[3 * i + c] = zi[c];
+      } else {
+        z[i] = zi;
+      }
     }
   });
 }

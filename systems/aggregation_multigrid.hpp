@@ -68,7 +68,7 @@ class AggregationMultigrid final : public BlockPreconditioner {
 
   void coarsen(Level& level, Level& next);
   void galerkin(const Level& level, Level& next);
-  void cycle(std::size_t k);
+  void cycle(std::size_t k, const double* fine_r = nullptr, double* fine_z = nullptr);
   void solve_coarsest(Level& level);
 
   const BlockSparseMatrix* fine_ = nullptr;
