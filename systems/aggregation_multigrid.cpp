@@ -39,7 +39,6 @@ constexpr std::size_t kAggregateGrain = 48;
 void AggregationMultigrid::build(const BlockSparseMatrix& fine, std::vector<std::uint8_t> strong) {
   fine_ = &fine;
   levels_.clear();
-  levels_.reserve(kMaxLevels);
   levels_.emplace_back();
   levels_[0].matrix.set_pattern(fine);
   levels_[0].strong = std::move(strong);
