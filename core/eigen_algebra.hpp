@@ -65,9 +65,24 @@ struct EigenAlgebra {
   // ColumnAlgebra can reduce identically on any number of threads.
   static double error_ratio(const State& y, const State& z, const State& x, double atol, double rtol) {
     double norm = 0.0;
+    for (Eigen::Index i = 0; i < y.size(); ++i) norm = max_or_nan(norm, scaled_difference(y[i] - z[i], x[i], y[i], atol, rtol));
+    return norm;
+  }
+
+  // error_ratio(y, z, x) for the embedded solution z = x + h sum_j b_hat_j k_j of a step whose
+  // solution y took the weights b, without forming z: y - z = h sum_j (b_j - b_hat_j) k_j, one
+  // pass where forming z and comparing would take two.
+  static double embedded_error_ratio(const State& y, const State& x, double h, std::span<const double> b,
+                                     std::span<const double> b_hat, std::span<const State* const> k, double atol,
+                                     double rtol) {
+    double norm = 0.0;
+    if (embedded_error_fixed_count(norm, y, x, h, b, b_hat, k, atol, rtol, std::make_index_sequence<kUnrolledTerms>{})) {
+      return norm;
+    }
     for (Eigen::Index i = 0; i < y.size(); ++i) {
-      const double scale = atol + rtol * std::max(std::abs(double(x[i])), std::abs(double(y[i])));
-      norm = max_or_nan(norm, std::abs(double(y[i]) - double(z[i])) / scale);
+      Scalar sum = 0;
+      for (std::size_t j = 0; j < b.size(); ++j) sum += Scalar(b[j] - b_hat[j]) * (*k[j])[i];
+      norm = max_or_nan(norm, scaled_difference(Scalar(h) * sum, x[i], y[i], atol, rtol));
     }
     return norm;
   }
@@ -97,6 +112,37 @@ struct EigenAlgebra {
   static bool combine_fixed_count(State& y, const State& x, double h, std::span<const double> a,
                                   std::span<const State* const> k, std::index_sequence<M...>) {
     return ((a.size() == M + 1 ? (combine_unrolled<M + 1>(y, x, h, a, k), true) : false) || ...);
+  }
+
+  // |d| / (atol + rtol max(|x|, |y|)): one entry of the error ratio, d its y - z.
+  static double scaled_difference(Scalar d, Scalar x, Scalar y, double atol, double rtol) {
+    return std::abs(double(d)) / (atol + rtol * std::max(std::abs(double(x)), std::abs(double(y))));
+  }
+
+  template <std::size_t M>
+  static double embedded_error_unrolled(const State& y, const State& x, double h, std::span<const double> b,
+                                        std::span<const double> b_hat, std::span<const State* const> k,
+                                        double atol, double rtol) {
+    std::array<Scalar, M> e;
+    for (std::size_t j = 0; j < M; ++j) e[j] = Scalar(b[j] - b_hat[j]);
+    double norm = 0.0;
+    for (Eigen::Index i = 0; i < y.size(); ++i) {
+      const Scalar d = [&]<std::size_t... J>(std::index_sequence<J...>) {
+        return Scalar(h) * (... + (e[J] * (*k[J])[i]));
+      }(std::make_index_sequence<M>{});
+      norm = max_or_nan(norm, scaled_difference(d, x[i], y[i], atol, rtol));
+    }
+    return norm;
+  }
+
+  template <std::size_t... M>
+  static bool embedded_error_fixed_count(double& norm, const State& y, const State& x, double h,
+                                         std::span<const double> b, std::span<const double> b_hat,
+                                         std::span<const State* const> k, double atol, double rtol,
+                                         std::index_sequence<M...>) {
+    return ((b.size() == M + 1 ? (norm = embedded_error_unrolled<M + 1>(y, x, h, b, b_hat, k, atol, rtol), true)
+                               : false) ||
+            ...);
   }
 
   template <class V>

@@ -177,8 +177,16 @@ AdaptiveResult integrate_adaptive(const ButcherTableau& pair, S& sys, double t_e
     // A first-same-as-last pair's last stage was taken at the solution itself (its row of A
     // is b, and b's last weight is 0), so y already holds x0 + h sum_j b_j k_j.
     if (!fsal) A::combine_n(y, x0, h, pair.b, k);
-    A::combine_n(z1, x0, h, *pair.b_hat, k);
-    const double err = A::error_ratio(y, z1, x0, atol, rtol);
+    // An algebra that measures the error from the stages (EigenAlgebra's
+    // embedded_error_ratio) takes one pass; the others form the embedded solution first.
+    const double err = [&] {
+      if constexpr (requires { A::embedded_error_ratio(y, x0, h, pair.b, *pair.b_hat, k, atol, rtol); }) {
+        return A::embedded_error_ratio(y, x0, h, pair.b, *pair.b_hat, k, atol, rtol);
+      } else {
+        A::combine_n(z1, x0, h, *pair.b_hat, k);
+        return A::error_ratio(y, z1, x0, atol, rtol);
+      }
+    }();
     // err is NaN when the stages overflowed: reject and shrink as much as allowed.
     // The factor in float: a controller needs it to a few digits, and powf costs a
     // fraction of pow (an err beyond float's range gives 0 or inf, which the clamp bounds).

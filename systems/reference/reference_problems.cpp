@@ -67,9 +67,10 @@ using OdeintControlledDopri5 = odeint::result_of::make_controlled<OdeintDopri5>:
 // adaptive solver would take. Returns false when it did not reach t_end. The controlled
 // stepper is kept between runs at the same tolerance on the same problem, as Plume's
 // workspace is (kept_workspace), and reset at the start of each: its only memory of a run is
-// the first-same-as-last slope, which reset() discards.
+// the first-same-as-last slope, which reset() discards. Out of line and flattened, as
+// Plume's adaptive loop is (run_flattened_adaptive).
 template <class System>
-bool run_odeint_dopri5(System& sys, double t_end, double tolerance, SolverWorkspace<Vector>& w, RunOutcome& out) {
+[[gnu::noinline, gnu::flatten]] bool run_odeint_dopri5(System& sys, double t_end, double tolerance, SolverWorkspace<Vector>& w, RunOutcome& out) {
   thread_local std::optional<OdeintControlledDopri5> kept;
   thread_local double kept_tolerance = 0.0;
   if (!kept || kept_tolerance != tolerance) {

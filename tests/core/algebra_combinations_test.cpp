@@ -117,5 +117,34 @@ TEST(ErrorNorms, ANaNAnywhereMakesTheNormNaN) {
   EXPECT_TRUE(std::isnan(parallel));
 }
 
+// The embedded pair's error measured from the stages, h sum_j (b_j - b_hat_j) k_j, is the
+// error of the embedded solution formed and compared (to rounding), for every stage count
+// the unrolled path covers and for a longer row, and NaN in a stage makes it NaN.
+TEST(ErrorNorms, TheEmbeddedErrorFromTheStagesIsTheFormedSolutionsError) {
+  using A = EigenAlgebra<double>;
+  for (std::size_t stages : {1u, 2u, 7u, 8u, 11u}) {
+    std::vector<Vector> k;
+    std::vector<const Vector*> kp;
+    std::vector<double> b, b_hat;
+    for (std::size_t j = 0; j < stages; ++j) {
+      Vector kj(5);
+      for (Eigen::Index i = 0; i < 5; ++i) kj[i] = std::sin(1.0 + 0.7 * double(j) + 1.3 * double(i));
+      k.push_back(kj);
+      b.push_back(1.0 / double(stages) + 0.01 * double(j));
+      b_hat.push_back(1.0 / double(stages) - 0.02 * std::cos(double(j)));
+    }
+    for (const Vector& kj : k) kp.push_back(&kj);
+    Vector x(5), y(5), z(5);
+    x << 1.0, -2.0, 0.5, 0.0, 3.0;
+    const double h = 0.1;
+    A::combine_n(y, x, h, b, kp);
+    A::combine_n(z, x, h, b_hat, kp);
+    const double formed = A::error_ratio(y, z, x, 1e-6, 1e-6);
+    EXPECT_NEAR(A::embedded_error_ratio(y, x, h, b, b_hat, kp, 1e-6, 1e-6), formed, 1e-9 * formed) << stages;
+    k.back()[2] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_TRUE(std::isnan(A::embedded_error_ratio(y, x, h, b, b_hat, kp, 1e-6, 1e-6))) << stages;
+  }
+}
+
 }  // namespace
 }  // namespace plume
