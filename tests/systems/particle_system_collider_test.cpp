@@ -123,7 +123,7 @@ ParticleSystem rocky_w1(std::size_t n) {
   for (std::size_t k = 0; k < 99; ++k) grey->push_back(0.5f + 0.5f * std::sin(0.7f * static_cast<float>(k)));
   terrain.grey = grey;
   Collider ground;
-  ground.shape = terrain;
+  ground.shape.emplace<HeightField>(std::move(terrain));
   set.add(ground);
   set.add(spinning_level_set_rock());
   return system;
