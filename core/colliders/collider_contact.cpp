@@ -44,6 +44,7 @@ bool find_contact(const Collider& c, const Vec3f& p0, const Vec3f& p, Contact& c
 }
 
 Vec3f surface_velocity(const Collider& c, const Vec3f& point) noexcept {
+  if (c.angular_velocity == Vec3f::Zero()) return c.velocity;  // most colliders: no need of the centre
   return c.velocity + c.angular_velocity.cross(point - centre(c.shape));
 }
 

@@ -8,8 +8,6 @@ namespace {
 
 // Off the rectangle: so far above that no contact is ever found.
 constexpr float kFar = 1e30f;
-constexpr int kMostMarchSteps = 64;
-constexpr int kBisections = 24;
 
 // Where (x, z) falls on the grid: cell (i, j) and the fractions (fu, fv) across it.
 struct GridPoint {
@@ -27,17 +25,6 @@ bool locate(const HeightField& f, float x, float z, GridPoint& at) noexcept {
   at.fu = u - static_cast<float>(at.i);
   at.fv = v - static_cast<float>(at.j);
   return true;
-}
-
-// Below the surface, with no normal: the march's test, a bilinear lookup and no more.
-bool below(const HeightField& f, const Vec3f& p) noexcept {
-  GridPoint at;
-  if (!locate(f, p.x(), p.z(), at)) return false;
-  const float* row0 = f.grey->data() + at.j * f.columns + at.i;
-  const float* row1 = row0 + f.columns;
-  const float g = (row0[0] * (1.0f - at.fu) + row0[1] * at.fu) * (1.0f - at.fv) +
-                  (row1[0] * (1.0f - at.fu) + row1[1] * at.fu) * at.fv;
-  return p.y() < f.origin.y() + f.height * g;
 }
 
 }  // namespace
@@ -60,27 +47,96 @@ SurfaceDistance surface_distance(const HeightField& f, const Vec3f& p) noexcept 
   return {(p.y() - (f.origin.y() + f.height * g)) * normal.y(), normal};
 }
 
-float segment_entry(const HeightField& f, const Vec3f& p0, const Vec3f& s) noexcept {
-  const auto below_at = [&](float t) { return below(f, p0 + t * s); };
-  if (below_at(0.0f)) return 0.0f;
-  const float cell_x = f.size_x / static_cast<float>(f.columns - 1);
-  const float cell_z = f.size_z / static_cast<float>(f.rows - 1);
-  const float cells_crossed = std::max(std::abs(s.x()) / cell_x, std::abs(s.z()) / cell_z);
-  const int steps = std::clamp(static_cast<int>(std::ceil(cells_crossed)), 1, kMostMarchSteps);
-  float previous = 0.0f;
-  for (int k = 1; k <= steps; ++k) {
-    const float t = static_cast<float>(k) / static_cast<float>(steps);
-    if (below_at(t)) {
-      float above = previous, under = t;
-      for (int b = 0; b < kBisections; ++b) {
-        const float middle = 0.5f * (above + under);
-        (below_at(middle) ? under : above) = middle;
+namespace {
+
+// Clips t in [enter, leave] to where p + t d lies in [0, extent]; false if nowhere.
+bool clip_to(float p, float d, float extent, float& enter, float& leave) noexcept {
+  if (d == 0.0f) return p >= 0.0f && p <= extent;
+  const float t0 = (0.0f - p) / d, t1 = (extent - p) / d;
+  enter = std::max(enter, std::min(t0, t1));
+  leave = std::min(leave, std::max(t0, t1));
+  return enter <= leave;
+}
+
+// The first t in [ta, tb] at which y(t) - surface(t) = C + B t + A t^2 falls below zero,
+// given that it is not below at ta, or kNoHit. Within one cell the bilinear height along a
+// straight step is quadratic in t, so the crossing is a root: where f descends through zero,
+// the smaller root for A > 0 and the larger for A < 0 (the stable form of the formula).
+float first_descent(float A, float B, float C, float ta, float tb) noexcept {
+  float root = kNoHit;
+  if (A == 0.0f) {
+    if (B < 0.0f) root = -C / B;
+  } else {
+    const float discriminant = B * B - 4.0f * A * C;
+    if (discriminant >= 0.0f) {
+      const float q = -0.5f * (B + std::copysign(std::sqrt(discriminant), B));
+      if (q != 0.0f) {
+        const float r1 = std::min(q / A, C / q), r2 = std::max(q / A, C / q);
+        root = A > 0.0f ? r1 : r2;
       }
-      return under;
     }
-    previous = t;
   }
+  if (root >= ta && root <= tb) return root;
+  // Rounding can put the root of a crossing the cell does hold just past its ends.
+  const float end = C + tb * (B + tb * A);
+  if (end < 0.0f) return std::clamp(root, ta, tb);
   return kNoHit;
+}
+
+}  // namespace
+
+float segment_entry(const HeightField& f, const Vec3f& p0, const Vec3f& s) noexcept {
+  // In cell units across the grid: u along x, v along z.
+  const std::size_t cells_x = f.columns - 1, cells_z = f.rows - 1;
+  const float per_x = static_cast<float>(cells_x) / f.size_x, per_z = static_cast<float>(cells_z) / f.size_z;
+  const float u0 = (p0.x() - f.origin.x()) * per_x, v0 = (p0.z() - f.origin.z()) * per_z;
+  const float du = s.x() * per_x, dv = s.z() * per_z;
+  float ta = 0.0f, t_out = 1.0f;
+  if (!clip_to(u0, du, static_cast<float>(cells_x), ta, t_out) ||
+      !clip_to(v0, dv, static_cast<float>(cells_z), ta, t_out)) {
+    return kNoHit;
+  }
+  // The cells the step passes over, in order (Amanatides and Woo's grid walk), each with
+  // the stretch [ta, tb] of the step above it.
+  const auto cell_at = [](float w, float dw, std::size_t last) {
+    float c = std::floor(w);
+    if (dw < 0.0f && c == w) c -= 1.0f;  // on an edge, heading into the cell below it
+    return static_cast<std::size_t>(std::clamp(c, 0.0f, static_cast<float>(last)));
+  };
+  std::size_t i = cell_at(u0 + ta * du, du, cells_x - 1), j = cell_at(v0 + ta * dv, dv, cells_z - 1);
+  const auto next_edge = [](std::size_t c, float w0, float dw) {
+    if (dw == 0.0f) return kNoHit;
+    return (static_cast<float>(dw > 0.0f ? c + 1 : c) - w0) / dw;
+  };
+  float next_u = next_edge(i, u0, du), next_v = next_edge(j, v0, dv);
+  const float y0 = p0.y() - f.origin.y();
+  for (;;) {
+    const float tb = std::min({next_u, next_v, t_out});
+    const float* row0 = f.grey->data() + j * f.columns + i;
+    const float* row1 = row0 + f.columns;
+    // g = g00 + a fu + b fv + c fu fv, with fu = pu + t du and fv = pv + t dv across the cell.
+    const float a = row0[1] - row0[0], b = row1[0] - row0[0], c = row0[0] - row0[1] - row1[0] + row1[1];
+    const float pu = u0 - static_cast<float>(i), pv = v0 - static_cast<float>(j);
+    const float h = f.height;
+    const float C = y0 - h * (row0[0] + a * pu + b * pv + c * pu * pv);
+    const float B = s.y() - h * (a * du + b * dv + c * (pu * dv + pv * du));
+    const float A = -h * c * du * dv;
+    if (C + ta * (B + ta * A) < 0.0f) return ta;  // under the surface where it comes over it
+    const float t = first_descent(A, B, C, ta, tb);
+    if (t <= 1.0f) return t;
+    if (tb >= t_out) return kNoHit;
+    // Into the next cell, across the edge met first.
+    if (next_u <= next_v) {
+      if (du > 0.0f ? i + 1 == cells_x : i == 0) return kNoHit;
+      i = du > 0.0f ? i + 1 : i - 1;
+      next_u = next_edge(i, u0, du);
+    } else {
+      if (dv > 0.0f ? j + 1 == cells_z : j == 0) return kNoHit;
+      j = dv > 0.0f ? j + 1 : j - 1;
+      next_v = next_edge(j, v0, dv);
+    }
+    ta = tb;
+  }
 }
 
 Aabb bounds(const HeightField& f) noexcept {

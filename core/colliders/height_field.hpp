@@ -4,9 +4,9 @@
 // the grid's grey level interpolated bilinearly between samples. The solid is below it.
 //   distance: (y - y(x, z)) n_y, the height above the surface to first order along the
 //             normal n = (-dy/dx, 1, -dy/dz) / |.|, the gradient of the bilinear patch;
-//   entry: the segment is marched in steps no longer than a cell (a bilinear cell is a
-//          saddle, so that brackets any crossing of a cell the step passes over) and the
-//          first sign change is bisected.
+//   entry: the cells under the step are walked in order; over a cell the bilinear height
+//          along a straight step is quadratic in t, so where the step first goes under the
+//          surface is a root, found in closed form (no sampling that could step over a ridge).
 // Outside its rectangle a height field has no surface.
 #include <cstddef>
 #include <memory>

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "core/colliders/collider.hpp"
 
@@ -72,6 +74,70 @@ TEST(ColliderShapes, HeightFieldIsBilinearWithItsGradientForTheNormal) {
   EXPECT_NEAR(segment_entry(field, {2, 5, 1}, {0, -5, 0}), 0.8f, 1e-5);
   // Off the rectangle there is nothing to hit.
   EXPECT_EQ(segment_entry(field, {5, 5, 1}, {0, -10, 0}), kNoHit);
+}
+
+// Under the bilinear surface at p, by the definition: y < origin.y + height * g(x, z).
+bool under(const HeightField& f, const Vec3f& p) {
+  const float u = (p.x() - f.origin.x()) / f.size_x * static_cast<float>(f.columns - 1);
+  const float v = (p.z() - f.origin.z()) / f.size_z * static_cast<float>(f.rows - 1);
+  if (u < 0 || v < 0 || u > static_cast<float>(f.columns - 1) || v > static_cast<float>(f.rows - 1)) return false;
+  const auto i = std::min(static_cast<std::size_t>(u), f.columns - 2), j = std::min(static_cast<std::size_t>(v), f.rows - 2);
+  const float fu = u - static_cast<float>(i), fv = v - static_cast<float>(j);
+  const auto g = [&](std::size_t a, std::size_t b) { return (*f.grey)[b * f.columns + a]; };
+  const float grey = (g(i, j) * (1 - fu) + g(i + 1, j) * fu) * (1 - fv) + (g(i, j + 1) * (1 - fu) + g(i + 1, j + 1) * fu) * fv;
+  return p.y() < f.origin.y() + f.height * grey;
+}
+
+TEST(ColliderShapes, HeightFieldEntryCatchesADipBetweenSamples) {
+  // One saddle cell, g = fu + fv - 2 fu fv: along the diagonal the surface is a ridge,
+  // 2t - 2t^2, so a level step across it goes under and comes out again inside the cell,
+  // with both ends above the surface.
+  HeightField field;
+  field.size_x = field.size_z = 1;
+  field.height = 1;
+  field.grey = std::make_shared<const std::vector<float>>(std::vector<float>{0, 1, 1, 0});
+  const Vec3f p0(0, 0.45f, 0), s(1, 0, 1);  // under where 2t^2 - 2t + 0.45 < 0
+  ASSERT_FALSE(under(field, p0));
+  ASSERT_FALSE(under(field, p0 + s));
+  EXPECT_NEAR(segment_entry(field, p0, s), (2 - std::sqrt(0.4f)) / 4, 1e-6);
+}
+
+TEST(ColliderShapes, HeightFieldEntryAcrossManyCellsIsWhereDenseSamplingFindsIt) {
+  // Rolling terrain, 33 x 33 samples over 8 m: long slanted steps cross a dozen cells.
+  HeightField field;
+  field.origin = {-4, 1, -4};
+  field.size_x = field.size_z = 8;
+  field.height = 0.6f;
+  field.columns = field.rows = 33;
+  std::vector<float> grey(33 * 33);
+  for (std::size_t k = 0; k < grey.size(); ++k) {
+    grey[k] = 0.5f + 0.25f * std::sin(0.7f * static_cast<float>(k % 33)) * std::cos(0.5f * static_cast<float>(k / 33));
+  }
+  field.grey = std::make_shared<const std::vector<float>>(grey);
+  int hits = 0;
+  for (int k = 0; k < 200; ++k) {
+    const float a = 0.1f * static_cast<float>(k);
+    const Vec3f p0(-5 + 0.03f * static_cast<float>(k), 2.2f, 3.5f * std::sin(a));
+    const Vec3f s(6 * std::cos(a), -1.1f - 0.002f * static_cast<float>(k), -3 * std::sin(1.3f * a));
+    // The first of 200,000 samples along the step that is under the surface.
+    constexpr int kSamples = 200'000;
+    float sampled = kNoHit;
+    for (int m = 0; m <= kSamples; ++m) {
+      const float t = static_cast<float>(m) / kSamples;
+      if (under(field, p0 + t * s)) {
+        sampled = t;
+        break;
+      }
+    }
+    const float entry = segment_entry(field, p0, s);
+    if (sampled == kNoHit) {
+      EXPECT_EQ(entry, kNoHit) << "step " << k;
+      continue;
+    }
+    ++hits;
+    EXPECT_NEAR(entry, sampled, 1e-4) << "step " << k;
+  }
+  EXPECT_GT(hits, 50);
 }
 
 TEST(ColliderShapes, AContainerSeesTheShapeFromInside) {
