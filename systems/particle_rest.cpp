@@ -5,11 +5,11 @@
 namespace plume {
 
 std::size_t list_awake(const ParticleSpan& tile, std::span<const Plane> planes,
-                       std::span<const std::uint32_t* const> contact, const Aabb* colliders,
+                       std::span<const std::uint32_t* const> contact, const ColliderSet* colliders,
                        std::uint32_t* awake) noexcept {
   constexpr std::uint32_t kOnIt = kInFront | kResting;
   // First whether each particle rests, in `awake` itself, in loops without branches that the
-  // compiler vectorises: lying on some rough plane, still, and clear of the colliders.
+  // compiler vectorises: lying on some rough plane, and still.
   std::uint32_t* const rests = awake;
   std::fill(rests, rests + tile.n, 0u);
   for (std::size_t p = 0; p < planes.size(); ++p) {
@@ -20,13 +20,16 @@ std::size_t list_awake(const ParticleSpan& tile, std::span<const Plane> planes,
   for (std::size_t i = 0; i < tile.n; ++i) {
     rests[i] &= ((tile.vx[i] == 0.0f) & (tile.vy[i] == 0.0f) & (tile.vz[i] == 0.0f)) ? 1u : 0u;
   }
-  if (colliders != nullptr) {
-    const Vec3f& lo = colliders->lo;
-    const Vec3f& hi = colliders->hi;
+  // Near the colliders the colliders decide for a still particle: one that lies on a rough
+  // static collider rests even off the planes, and one a collider could move does not.
+  if (colliders != nullptr && !colliders->empty()) {
+    const Aabb& reach = colliders->reach();
     for (std::size_t i = 0; i < tile.n; ++i) {
-      const auto u = [](bool b) { return static_cast<std::uint32_t>(b); };  // | on 0/1 integers: no branch
-      rests[i] &= u(tile.x[i] < lo.x()) | u(tile.x[i] > hi.x()) | u(tile.y[i] < lo.y()) | u(tile.y[i] > hi.y()) |
-                  u(tile.z[i] < lo.z()) | u(tile.z[i] > hi.z());
+      const Vec3f p(tile.x[i], tile.y[i], tile.z[i]);
+      if (!(tile.vx[i] == 0.0f && tile.vy[i] == 0.0f && tile.vz[i] == 0.0f)) continue;
+      if (!reach.overlaps({p, p})) continue;
+      const ColliderSet::Hold hold = colliders->hold_at(p);
+      if (hold != ColliderSet::Hold::none) rests[i] = hold == ColliderSet::Hold::held ? 1u : 0u;
     }
   }
   // Then the awake ones listed over it, in place: entry i is read before any write reaches it.

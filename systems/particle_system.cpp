@@ -198,9 +198,9 @@ void ParticleSystem::advance_range(Integrator method, double h, StepLook look, s
   if (guard_ && any_beyond(run.particles, *guard_)) s.beyond_guard = true;
 }
 
-// Particles at rest on a rough plane keep their state between their tile's checks
-// (systems/particle_rest.hpp): only under the Euler methods, tiles of the chunked path, clear
-// of the colliders, and without kept contacts (recorded by pool index, which a packed run of
+// Particles at rest on a rough plane or collider keep their state between their tile's checks
+// (systems/particle_rest.hpp): only under the Euler methods, tiles of the chunked path, with
+// no container, and without kept contacts (recorded by pool index, which a packed run of
 // the awake ones does not keep).
 bool ParticleSystem::may_rest(Integrator method, const Run& run) const noexcept {
   const std::uint32_t every = model_.rest_check_every;
@@ -213,7 +213,7 @@ std::size_t ParticleSystem::list_awake(const Run& run, Scratch& s) const noexcep
   const std::uint32_t* contact[kMostRestPlanes];
   const std::size_t planes = std::min(model_.planes.size(), kMostRestPlanes);
   for (std::size_t p = 0; p < planes; ++p) contact[p] = s.contact[p].data();
-  const Aabb* colliders = model_.colliders.empty() ? nullptr : &model_.colliders.reach();
+  const ColliderSet* colliders = model_.colliders.empty() ? nullptr : &model_.colliders;
   return plume::list_awake(run.particles, std::span(model_.planes).first(planes), std::span(contact, planes), colliders,
                            s.awake.data());
 }

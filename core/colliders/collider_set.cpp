@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/colliders/collider_contact.hpp"
+#include "core/colliders/signed_distance.hpp"
 
 namespace plume {
 
@@ -65,6 +66,25 @@ void ColliderSet::rebuild() {
   }
   grid_.build(swept_);
   dirty_ = false;
+}
+
+ColliderSet::Hold ColliderSet::hold_at(const Vec3f& p) const noexcept {
+  Hold hold = Hold::none;
+  grid_.visit(Aabb{p, p}, [&](std::uint32_t k) {
+    if (hold == Hold::stirred) return;
+    const Collider& c = colliders_[k];
+    if (c.kill || c.moves() || displacement_[k] != Vec3f::Zero()) {
+      hold = Hold::stirred;
+      return;
+    }
+    const float d = signed_distance(c, p);
+    if (!(d >= -c.epsilon)) {
+      hold = Hold::stirred;  // inside it (or NaN)
+    } else if (d < c.epsilon) {
+      hold = c.friction > 0.0f ? Hold::held : Hold::stirred;
+    }
+  });
+  return hold;
 }
 
 // Steps that reach no collider's bounds are most steps: a branch-free test against the broad

@@ -52,6 +52,14 @@ class ColliderSet {
   std::size_t collide(const ParticleSpan& now, const ParticleSpan& start, std::uint8_t* dying,
                       const ContactSink* sink = nullptr) const noexcept;
 
+  // The colliders' part of the rest rule (systems/particle_rest.hpp) for a particle lying
+  // still at p: `none` where no collider's bounds reach p; `held` where it lies within epsilon
+  // of a rough collider (friction > 0) that does not move this step, and no collider near it
+  // could move it; `stirred` where one could: one that moves, a drain, one it lies inside (the
+  // step pushes it out), or a smooth one it touches (it may slide).
+  enum class Hold : std::uint8_t { none, held, stirred };
+  [[nodiscard]] Hold hold_at(const Vec3f& p) const noexcept;
+
   // Where the colliders may act on a step (after advance(): their swept bounds, grown by
   // epsilon), and whether a container acts everywhere. A step outside it meets no collider.
   [[nodiscard]] const Aabb& reach() const noexcept { return grid_.domain(); }

@@ -1,7 +1,7 @@
-// Particles at rest (systems/particle_rest.hpp): particles lying still on a rough plane skip
-// the fields and the integrator between checks. Where friction holds them at every check the
-// state is bit for bit that of a run in which every particle steps, also with a collider
-// sweeping through them; where a gust slides them, they start at most check_every - 1 steps
+// Particles at rest (systems/particle_rest.hpp): particles lying still on a rough plane or a
+// rough collider skip the fields and the integrator between checks. Where friction holds them
+// at every check the state is bit for bit that of a run in which every particle steps, also
+// with a collider sweeping through them; where a gust slides them, they start at most check_every - 1 steps
 // late, and lie at most that many steps' travel behind.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "core/pool_hash.hpp"
 #include "systems/particle_system.hpp"
@@ -99,6 +101,91 @@ TEST(ParticleRest, AColliderSweepingThroughRestingFlakesMeetsThemAsIfTheyAllStep
   // The paddle went through them: flakes were pushed beyond the lattice's far edge, x = 6.3.
   const ParticlePool& pool = stepping.pool();
   EXPECT_GT(*std::max_element(pool.column(Attribute::px), pool.column(Attribute::px) + pool.alive()), 6.5f);
+}
+
+// The flakes over a rough terrain (a height field with a bump under them), a rough rock and a
+// rough roof, in still air with eddies; the ground plane beneath is smooth, so only the
+// colliders can hold them. The eddies do not drift, so a flake held once is held for good.
+ParticleSystem on_colliders(float roof_friction, std::uint32_t check_every) {
+  ParticleSystem system = flakes(0.5f, 0.0f, {0.0f, 0.0f, 0.0f}, 0.0f, 0.0f, true, check_every);
+  HeightField field;
+  field.origin = {-1.0f, 0.05f, -1.0f};
+  field.size_x = field.size_z = 8.5f;
+  field.height = 0.3f;
+  field.columns = field.rows = 17;
+  std::vector<float> grey(17 * 17);
+  for (std::size_t k = 0; k < grey.size(); ++k) {
+    const float u = static_cast<float>(k % 17) / 16.0f - 0.5f, v = static_cast<float>(k / 17) / 16.0f - 0.5f;
+    grey[k] = std::exp(-8.0f * (u * u + v * v));
+  }
+  field.grey = std::make_shared<const std::vector<float>>(grey);
+  Collider terrain;
+  terrain.shape = field;
+  terrain.restitution = 0.0f;
+  terrain.friction = 4.0f;
+  Collider rock;
+  rock.shape = SolidSphere{{1.5f, 0.3f, 1.5f}, 0.5f};
+  rock.restitution = 0.0f;
+  rock.friction = 4.0f;
+  Collider roof;
+  roof.shape = SolidBox{{4.5f, 1.0f, 4.5f}, {1.0f, 0.05f, 1.0f}, Eigen::Matrix3f::Identity()};
+  roof.restitution = 0.0f;
+  roof.friction = roof_friction;
+  system.colliders().add(terrain);
+  system.colliders().add(rock);
+  system.colliders().add(roof);
+  return system;
+}
+
+TEST(ParticleRest, SnowHeldOnRoughCollidersRestsAndEndsBitForBitAsIfEveryFlakeStepped) {
+  // Snow landing on the terrain, the rock and the roof: friction holds every flake that has
+  // landed where it can (not on the rock's steep sides), so resting changes nothing but the
+  // work, at any thread count. With a smooth roof the flakes on it are stirred and stay awake.
+  for (const float roof_friction : {4.0f, 0.0f}) {
+    for (const int threads : roof_friction > 0.0f ? std::vector<int>{1, 2, 7} : std::vector<int>{2}) {
+      ParticleSystem stepping = on_colliders(roof_friction, 0);
+      ParticleSystem resting = on_colliders(roof_friction, kCheck);
+      tbb::task_arena arena(threads);
+      arena.execute([&] {
+        for (int s = 0; s < 480; ++s) {
+          stepping.step(Integrator::symplectic_euler, kStep);
+          resting.step(Integrator::symplectic_euler, kStep);
+        }
+      });
+      EXPECT_EQ(hash_of(resting), hash_of(stepping)) << threads << " threads, roof friction " << roof_friction;
+      // Landed within 0.65 s, and settled after, the flakes rest on the colliders (the ground
+      // holds none) for more than 150 of the 480 steps on average.
+      EXPECT_GT(resting.rested_particle_steps(), 4096u * 150u) << threads << " threads";
+    }
+  }
+}
+
+TEST(ParticleRest, AStillParticleOnADrainOrInsideAColliderIsNotHeld) {
+  Collider drain;
+  drain.shape = SolidSphere{{0.0f, 0.0f, 0.0f}, 1.0f};
+  drain.kill = true;
+  drain.friction = 1.0f;
+  Collider rock;
+  rock.shape = SolidSphere{{5.0f, 0.0f, 0.0f}, 1.0f};
+  rock.friction = 1.0f;
+  Collider ice;
+  ice.shape = SolidSphere{{10.0f, 0.0f, 0.0f}, 1.0f};
+  ColliderSet set;
+  set.add(drain);
+  set.add(rock);
+  set.add(ice);
+  set.advance(static_cast<float>(kStep));
+  EXPECT_EQ(set.hold_at({0.0f, 1.0f, 0.0f}), ColliderSet::Hold::stirred) << "on the drain";
+  EXPECT_EQ(set.hold_at({5.0f, 1.0f, 0.0f}), ColliderSet::Hold::held) << "on top of the rough rock";
+  EXPECT_EQ(set.hold_at({5.0f, 0.5f, 0.0f}), ColliderSet::Hold::stirred) << "inside the rock";
+  EXPECT_EQ(set.hold_at({5.75f, 0.75f, 0.0f}), ColliderSet::Hold::none) << "beside the rock, off its surface";
+  EXPECT_EQ(set.hold_at({10.0f, 1.0f, 0.0f}), ColliderSet::Hold::stirred) << "on the smooth sphere";
+  EXPECT_EQ(set.hold_at({20.0f, 0.0f, 0.0f}), ColliderSet::Hold::none) << "far from all";
+  set.place(1, {5.0f, 0.1f, 0.0f}, Eigen::Matrix3f::Identity(), Vec3f::Zero());
+  set.advance(static_cast<float>(kStep));
+  EXPECT_EQ(set.hold_at({5.0f, 1.1f, 0.0f}), ColliderSet::Hold::stirred) << "on the rock as it is moved";
+  set.advance(static_cast<float>(kStep));
+  EXPECT_EQ(set.hold_at({5.0f, 1.1f, 0.0f}), ColliderSet::Hold::held) << "once it stands still again";
 }
 
 TEST(ParticleRest, AGustThatSlidesTheFlakesWakesThemAtMostCheckEveryStepsLate) {
