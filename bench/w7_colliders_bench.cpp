@@ -2,9 +2,19 @@
 // restitution 0.5, dt = 1/240 s, explicit Euler) against 64 spheres, 64 boxes and a height
 // field spread over the block's 100 m x 100 m. Time per step, beside W1/euler/N.
 //
+// The block falls onto the colliders as it is stepped, so a step costs more the later it is.
+// Each benchmark here times a fixed stretch of steps, the same for any build: a faster build
+// is not given more and later (dearer) steps. W7/colliders, /colliders_events, /sdf and
+// /broad_phase time steps 2 to 121 (the first half second of the rain); the settled ones 60
+// steps of a block that has settled.
+//
 // W7/broad_phase/<colliders>: the same block against that many spheres over the same area
 // (each a metre across), for what the broad phase costs as colliders grow;
 // W7/grid_build/<colliders>: one rebuild of the grid over them, what a moving collider costs.
+// W7/colliders_settled/<N>: the same block 3 s later, settled on the terrain, the rocks and
+// the roofs, every particle stepped; W7/colliders_resting/<N>: the same with particles at rest
+// on the rough colliders skipping their steps between checks every 8 steps
+// (systems/particle_rest.hpp), as snow does.
 // W7/colliders_events: W7/colliders with every impact recorded, 1024 kept a step (what
 // collision events and on_collision cost); the counter says how many impacts a step had.
 //
@@ -14,6 +24,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -93,6 +104,9 @@ ColliderSet w7_colliders() {
   return set;
 }
 
+constexpr Attribute kSettledState[] = {Attribute::px, Attribute::py, Attribute::pz,
+                                       Attribute::vx, Attribute::vy, Attribute::vz};
+
 // With contact_budget > 0 the system keeps its impacts, that many a step.
 void run(benchmark::State& state, ParticleModel model, std::size_t n, std::size_t contact_budget = 0) {
   ParticleSystem system({n, {}}, std::move(model));
@@ -115,6 +129,48 @@ void w7_colliders(benchmark::State& state) {
   model.colliders = w7_colliders();
   run(state, std::move(model), static_cast<std::size_t>(state.range(0)));
 }
+
+// The W7 block after 720 steps (3 s), built once and copied into each run.
+const std::vector<std::vector<float>>& settled_w7_block() {
+  static const std::vector<std::vector<float>> columns = [] {
+    ParticleModel model = w1_model();
+    model.colliders = w7_colliders();
+    model.rest_check_every = 8;
+    ParticleSystem system({1'000'000, {}}, std::move(model));
+    spawn_rain_block(system.pool(), 1'000'000);
+    arena().execute([&] {
+      for (int s = 0; s < 720; ++s) system.step(Integrator::euler, kStep);
+    });
+    std::vector<std::vector<float>> state;
+    for (const Attribute a : kSettledState) {
+      const float* column = system.pool().column(a);
+      state.emplace_back(column, column + system.pool().alive());
+    }
+    return state;
+  }();
+  return columns;
+}
+
+void run_settled(benchmark::State& state, std::uint32_t rest_check_every) {
+  ParticleModel model = w1_model();
+  model.colliders = w7_colliders();
+  model.rest_check_every = rest_check_every;
+  const std::vector<std::vector<float>>& settled = settled_w7_block();
+  ParticleSystem system({settled[0].size(), {}}, std::move(model));
+  spawn_rain_block(system.pool(), settled[0].size());
+  for (std::size_t k = 0; k < settled.size(); ++k) {
+    std::copy(settled[k].begin(), settled[k].end(), system.pool().column(kSettledState[k]));
+  }
+  arena().execute([&] { system.step(Integrator::euler, kStep); });  // warm-up sizes the scratch
+  for (auto _ : state) arena().execute([&] { system.step(Integrator::euler, kStep); });
+  benchmark::DoNotOptimize(system.pool().column(Attribute::py));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * settled[0].size()));
+  state.counters["rested_share"] = static_cast<double>(system.rested_particle_steps()) /
+                                   static_cast<double>((state.iterations() + 1) * settled[0].size());
+}
+
+void w7_colliders_settled(benchmark::State& state) { run_settled(state, 0); }
+void w7_colliders_resting(benchmark::State& state) { run_settled(state, 8); }
 
 void w7_colliders_events(benchmark::State& state) {
   ParticleModel model = w1_model();
@@ -167,13 +223,23 @@ void w7_sdf(benchmark::State& state) {
   run(state, std::move(model), static_cast<std::size_t>(state.range(0)));
 }
 
+// The stretch of steps each benchmark times (above).
+constexpr benchmark::IterationCount kFallingSteps = 120;
+constexpr benchmark::IterationCount kSettledSteps = 60;
+
 void register_w7() {
-  benchmark::RegisterBenchmark("W7/colliders", w7_colliders)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("W7/colliders", w7_colliders)
+      ->Arg(1'000'000)->Iterations(kFallingSteps)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("W7/colliders_settled", w7_colliders_settled)
+      ->Arg(1'000'000)->Iterations(kSettledSteps)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("W7/colliders_resting", w7_colliders_resting)
+      ->Arg(1'000'000)->Iterations(kSettledSteps)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("W7/colliders_events", w7_colliders_events)
-      ->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
-  benchmark::RegisterBenchmark("W7/sdf", w7_sdf)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Arg(1'000'000)->Iterations(kFallingSteps)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("W7/sdf", w7_sdf)
+      ->Arg(1'000'000)->Iterations(kFallingSteps)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("W7/broad_phase", w7_broad_phase)
-      ->Arg(1)->Arg(64)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Arg(1)->Arg(64)->Arg(1024)->Iterations(kFallingSteps)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("W7/grid_build", w7_grid_build)->Arg(1)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
 }
 

@@ -52,7 +52,14 @@ void AggregationMultigrid::build(const BlockSparseMatrix& fine, std::vector<std:
     Level& level = levels_[k];
     const std::size_t rows = level.matrix.rows();
     level.inverse_diagonal.assign(rows, Block::Identity());
-    for (std::vector<Row>* v : {&level.r, &level.z, &level.w, &level.r_first, &level.z_first}) v->assign(rows, Row::Zero());
+    level.r.assign(rows, Row::Zero());
+    level.w.assign(rows, Row::Zero());
+    // The finest level writes its correction to the caller's doubles; only the levels between
+    // it and the coarsest keep a W-cycle's first pass.
+    const bool finest = k == 0, coarsest = k + 1 == levels_.size();
+    level.z.assign(finest ? 0 : rows, Row::Zero());
+    level.r_first.assign(finest || coarsest ? 0 : rows, Row::Zero());
+    level.z_first.assign(finest || coarsest ? 0 : rows, Row::Zero());
     if (k + 1 == levels_.size()) {
       level.aggregate_of.clear();
       const auto n = static_cast<Eigen::Index>(3 * rows);

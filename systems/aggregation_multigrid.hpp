@@ -62,8 +62,9 @@ class AggregationMultigrid final : public BlockPreconditioner {
     std::vector<std::uint32_t> member_start;  // next level's row -> first of its members
     std::vector<std::uint32_t> members;       // rows, grouped by aggregate, ascending
     std::vector<std::uint32_t> coarse_block;  // block -> the next level's block it adds to
-    std::vector<Row> r, z, w;                 // this level's right-hand side, solution, scratch
-    std::vector<Row> r_first, z_first;        // the first cycle's, in a W-cycle
+    std::vector<Row> r, w;                    // this level's right-hand side and scratch
+    std::vector<Row> z;                       // its solution (empty on the finest: the caller's)
+    std::vector<Row> r_first, z_first;        // the first cycle's, in a W-cycle (between levels only)
   };
 
   void coarsen(Level& level, Level& next);

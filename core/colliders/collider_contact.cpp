@@ -23,7 +23,8 @@ bool find_contact(const Collider& c, const Vec3f& p0, const Vec3f& p, Contact& c
   const Vec3f s = p - p0;
   // A level set's phi falls by at most |s|_1 along the step (level_set.hpp): one lookup
   // settles a step that stays further than that from its surface.
-  if (std::holds_alternative<LevelSet>(c.shape) && signed_distance(c, p0) > c.epsilon + s.lpNorm<1>()) return false;
+  const bool is_level_set = std::holds_alternative<LevelSet>(c.shape);
+  if (is_level_set && signed_distance(c, p0) > c.epsilon + s.lpNorm<1>()) return false;
   const float t = segment_entry(c, p0, s);
   if (t <= 1.0f) {
     const Vec3f hit = p0 + t * s;
@@ -37,9 +38,12 @@ bool find_contact(const Collider& c, const Vec3f& p0, const Vec3f& p, Contact& c
     contact = {point, normal, hit};
     return true;
   }
-  // Most steps end far from the surface: the distance decides, the normal only where needed.
-  if (!(signed_distance(c, p) < c.epsilon)) return false;
-  contact = {p, surface_distance(c, p).normal, p};
+  // Most steps end far from the surface: a level set's distance alone decides, as its normal
+  // costs six more lookups; the other shapes give the distance and the normal at once.
+  if (is_level_set && !(signed_distance(c, p) < c.epsilon)) return false;
+  const SurfaceDistance end = surface_distance(c, p);
+  if (!(end.distance < c.epsilon)) return false;
+  contact = {p, end.normal, p};
   return true;
 }
 

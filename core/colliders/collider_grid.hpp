@@ -45,6 +45,13 @@ class ColliderGrid {
     }
   }
 
+  // For `count` steps, step g from (x0, y0, z0)[g] to (x, y, z)[g]: clears maybe[g] where no
+  // bounded collider's bounds can overlap the step's box, that is where the step stays in one
+  // cell and misses the union of that cell's colliders' bounds; leaves it elsewhere. A loop
+  // without branches, for the compiler to vectorise (gathers of the cells' unions).
+  void screen(const float* x0, const float* y0, const float* z0, const float* x, const float* y, const float* z,
+              std::size_t count, std::uint32_t* maybe) const noexcept;
+
   // Where the bounded colliders are (meaningless while there are none: then cells() is 0).
   [[nodiscard]] const Aabb& domain() const noexcept { return domain_; }
   [[nodiscard]] bool has_unbounded() const noexcept { return !unbounded_.empty(); }
@@ -74,6 +81,8 @@ class ColliderGrid {
   std::vector<std::uint32_t> unbounded_;
   std::vector<std::uint32_t> cell_start_;  // cells + 1 offsets into entries_
   std::vector<std::uint32_t> entries_;
+  // Per cell, the union of its colliders' bounds (empty: lo above hi), axis by axis.
+  std::vector<float> union_lo_[3], union_hi_[3];
   std::vector<float> extents_;          // build scratch: the colliders' sizes, for the median
   std::vector<std::uint32_t> cursor_;   // build scratch: where each cell's next entry goes
 };

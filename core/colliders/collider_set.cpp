@@ -151,6 +151,8 @@ std::size_t ColliderSet::collide(const ParticleSpan& now, const ParticleSpan& st
       any |= in;
     }
     if (any == 0) continue;
+    // Then, of those, the ones whose steps may meet a collider's bounds in their cell.
+    grid_.screen(x0 + group, y0 + group, z0 + group, x + group, y + group, z + group, count, reach);
     std::uint32_t near[kGroup];
     std::size_t nearby = 0;
     for (std::size_t g = 0; g < count; ++g) {
