@@ -101,7 +101,9 @@ float segment_entry(const HeightField& f, const Vec3f& p0, const Vec3f& s) noexc
   const auto cell_at = [](float w, float dw, std::size_t last) {
     float c = std::floor(w);
     if (dw < 0.0f && c == w) c -= 1.0f;  // on an edge, heading into the cell below it
-    return static_cast<std::size_t>(std::clamp(c, 0.0f, static_cast<float>(last)));
+    // In this order a NaN gives cell 0 (std::max(0, NaN) is 0): such a step walks to the edge
+    // of the grid without a hit.
+    return static_cast<std::size_t>(std::min(static_cast<float>(last), std::max(0.0f, c)));
   };
   std::size_t i = cell_at(u0 + ta * du, du, cells_x - 1), j = cell_at(v0 + ta * dv, dv, cells_z - 1);
   const auto next_edge = [](std::size_t c, float w0, float dw) {

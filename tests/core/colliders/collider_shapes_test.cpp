@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -74,6 +75,12 @@ TEST(ColliderShapes, HeightFieldIsBilinearWithItsGradientForTheNormal) {
   EXPECT_NEAR(segment_entry(field, {2, 5, 1}, {0, -5, 0}), 0.8f, 1e-5);
   // Off the rectangle there is nothing to hit.
   EXPECT_EQ(segment_entry(field, {5, 5, 1}, {0, -10, 0}), kNoHit);
+  // A step that is not a number, or runs off to infinity, meets nothing and ends.
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(segment_entry(field, {2, 5, 1}, {nan, -10, 0}), kNoHit);
+  EXPECT_EQ(segment_entry(field, {2, 5, 1}, {0, nan, 0}), kNoHit);
+  EXPECT_EQ(segment_entry(field, {nan, 5, 1}, {0, -10, 0}), kNoHit);
+  EXPECT_EQ(segment_entry(field, {2, 5, 1}, {inf, 0, inf}), kNoHit);
 }
 
 // Under the bilinear surface at p, by the definition: y < origin.y + height * g(x, z).
