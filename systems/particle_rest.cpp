@@ -4,9 +4,21 @@
 
 namespace plume {
 
+namespace {
+
+ColliderSet::Hold remembered_hold(const ColliderSet& colliders, const Vec3f& p, HoldMemo& memo) noexcept {
+  const std::uint32_t generation = colliders.generation();
+  if (memo.generation != generation || memo.x != p.x() || memo.y != p.y() || memo.z != p.z()) {
+    memo = {p.x(), p.y(), p.z(), generation, colliders.hold_at(p)};
+  }
+  return memo.hold;
+}
+
+}  // namespace
+
 std::size_t list_awake(const ParticleSpan& tile, std::span<const Plane> planes,
                        std::span<const std::uint32_t* const> contact, const ColliderSet* colliders,
-                       std::uint32_t* awake) noexcept {
+                       HoldMemo* memo, std::uint32_t* awake) noexcept {
   constexpr std::uint32_t kOnIt = kInFront | kResting;
   // First whether each particle rests, in `awake` itself, in loops without branches that the
   // compiler vectorises: lying on some rough plane, and still.
@@ -28,7 +40,7 @@ std::size_t list_awake(const ParticleSpan& tile, std::span<const Plane> planes,
       const Vec3f p(tile.x[i], tile.y[i], tile.z[i]);
       if (!(tile.vx[i] == 0.0f && tile.vy[i] == 0.0f && tile.vz[i] == 0.0f)) continue;
       if (!reach.overlaps({p, p})) continue;
-      const ColliderSet::Hold hold = colliders->hold_at(p);
+      const ColliderSet::Hold hold = memo != nullptr ? remembered_hold(*colliders, p, memo[i]) : colliders->hold_at(p);
       if (hold != ColliderSet::Hold::none) rests[i] = hold == ColliderSet::Hold::held ? 1u : 0u;
     }
   }

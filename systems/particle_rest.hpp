@@ -39,13 +39,23 @@
 
 namespace plume {
 
+// A still particle's ColliderSet::hold_at, kept with where it was asked and the set's
+// generation: a particle that lies still is asked the same question step after step, and
+// the answer depends on nothing else.
+struct HoldMemo {
+  float x = 0.0f, y = 0.0f, z = 0.0f;
+  std::uint32_t generation = 0;  // 0: nothing kept
+  ColliderSet::Hold hold = ColliderSet::Hold::none;
+};
+
 // Lists in `awake` (room for tile.n) the span's particles that are not lying still on one of
 // the planes with friction or on a rough collider, as `colliders` (null without any) decide
 // near them, in order, and returns how many; contact[p] is plane p's classification of the
-// span (classify_contacts).
+// span (classify_contacts). With colliders, memo (one for each of the span's particles, or
+// null) keeps their answers for the next step.
 std::size_t list_awake(const ParticleSpan& tile, std::span<const Plane> planes,
                        std::span<const std::uint32_t* const> contact, const ColliderSet* colliders,
-                       std::uint32_t* awake) noexcept;
+                       HoldMemo* memo, std::uint32_t* awake) noexcept;
 
 // Whether the tile starting at pool index `first` (a multiple of `tile`) is checked, stepped
 // in full, at step number `step`.

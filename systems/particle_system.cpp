@@ -214,8 +214,9 @@ std::size_t ParticleSystem::list_awake(const Run& run, Scratch& s) const noexcep
   const std::size_t planes = std::min(model_.planes.size(), kMostRestPlanes);
   for (std::size_t p = 0; p < planes; ++p) contact[p] = s.contact[p].data();
   const ColliderSet* colliders = model_.colliders.empty() ? nullptr : &model_.colliders;
+  HoldMemo* memo = hold_memo_.size() >= run.begin + run.particles.n ? hold_memo_.data() + run.begin : nullptr;
   return plume::list_awake(run.particles, std::span(model_.planes).first(planes), std::span(contact, planes), colliders,
-                           s.awake.data());
+                           memo, s.awake.data());
 }
 
 // The awake particles of a tile, packed: their state into the scratch's own columns, what
@@ -428,6 +429,10 @@ void ParticleSystem::step(Integrator method, double h, StepLook look) {
   }
   const std::size_t n = pool_.alive();
   model_.colliders.advance(static_cast<float>(h));
+  // Room to keep the colliders' answers for particles at rest, once (the pool never grows).
+  if (model_.rest_check_every > 0 && !model_.colliders.empty() && hold_memo_.size() < pool_.capacity()) {
+    hold_memo_.assign(pool_.capacity(), HoldMemo{});
+  }
   if (model_.springs.empty()) {
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     // One chunk per task: a chunk's whole step is tens of microseconds of work.

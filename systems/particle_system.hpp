@@ -53,6 +53,7 @@
 #include "systems/particle_death.hpp"
 #include "systems/numerical_guard.hpp"
 #include "systems/particle_model.hpp"
+#include "systems/particle_rest.hpp"
 #include "systems/spring_history.hpp"
 #include "systems/step_timings.hpp"
 
@@ -196,6 +197,9 @@ class ParticleSystem {
   std::uint64_t particle_steps_ = 0;
   std::uint64_t steps_ = 0;
   std::uint64_t rested_particle_steps_ = 0;
+  // Per pool slot, the colliders' last answer for a still particle: a cache, written by the
+  // tiles that own the slots (list_awake is const), so mutable.
+  mutable std::vector<HoldMemo> hold_memo_;
 };
 
 }  // namespace plume

@@ -1,6 +1,7 @@
 #include "core/colliders/collider_set.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 #include "core/colliders/collider_contact.hpp"
 #include "core/colliders/signed_distance.hpp"
@@ -24,6 +25,7 @@ void ColliderSet::place(std::size_t i, const Vec3f& to, const Eigen::Matrix3f& t
   placed_[i] += to - centre(c.shape);
   move_shape(c.shape, to, turn);
   c.velocity = velocity;
+  dirty_ = true;  // a turn in place moves no centre, but changes the bounds
 }
 
 void ColliderSet::settle() noexcept {
@@ -66,6 +68,9 @@ void ColliderSet::rebuild() {
   }
   grid_.build(swept_);
   dirty_ = false;
+  // Every set's every rebuild gets a number no other has had.
+  static std::atomic<std::uint32_t> rebuilds{0};
+  generation_ = rebuilds.fetch_add(1, std::memory_order_relaxed) + 1;
 }
 
 ColliderSet::Hold ColliderSet::hold_at(const Vec3f& p) const noexcept {

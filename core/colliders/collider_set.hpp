@@ -59,6 +59,10 @@ class ColliderSet {
   // step pushes it out), or a smooth one it touches (it may slide).
   enum class Hold : std::uint8_t { none, held, stirred };
   [[nodiscard]] Hold hold_at(const Vec3f& p) const noexcept;
+  // Changes whenever anything hold_at reads may have changed (each rebuild of the broad
+  // phase: a collider added, placed, moving or restored), to a number no set has had before,
+  // so that a hold_at answer kept with it stays good while it is the same (0: never built).
+  [[nodiscard]] std::uint32_t generation() const noexcept { return generation_; }
 
   // Where the colliders may act on a step (after advance(): their swept bounds, grown by
   // epsilon), and whether a container acts everywhere. A step outside it meets no collider.
@@ -76,6 +80,7 @@ class ColliderSet {
   std::vector<Vec3f> placed_;        // jumps by place() since the last step
   std::vector<Aabb> swept_;          // broad-phase bounds, rebuilt when something moves
   ColliderGrid grid_;
+  std::uint32_t generation_ = 0;
   bool kills_ = false;
   bool dirty_ = true;        // the set changed: the grid needs a rebuild before the next collide
   bool was_moving_ = false;  // something moved in the last step: its swept bounds must shrink

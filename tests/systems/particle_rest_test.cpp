@@ -7,6 +7,8 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -157,6 +159,53 @@ TEST(ParticleRest, SnowHeldOnRoughCollidersRestsAndEndsBitForBitAsIfEveryFlakeSt
       // holds none) for more than 150 of the 480 steps on average.
       EXPECT_GT(resting.rested_particle_steps(), 4096u * 150u) << threads << " threads";
     }
+  }
+}
+
+TEST(ParticleRest, ARoofTurnedInPlaceUnderRestingFlakesMeetsThemAsIfTheyAllStepped) {
+  // Flakes settle on a rough roof and the rough ground; then the roof is turned a quarter
+  // about x in place (no centre moves): it stands as a wall, the flakes on it fall, and those
+  // it now cuts through are pushed out, the same as when every flake steps. What was kept of
+  // the roof's hold for resting flakes is not used after the turn. (The roof's edges and
+  // faces lie between the flakes' lines: a flake that lands on an edge slides off it, and
+  // when it lies still there first, it slides at its tile's next check, late, as under a
+  // gust.)
+  const auto with_roof = [](std::uint32_t check_every) {
+    ParticleSystem system = flakes(0.5f, 4.0f, {0.0f, 0.0f, 0.0f}, 0.0f, 0.0f, false, check_every);
+    Collider roof;
+    roof.shape = SolidBox{{3.25f, 0.3f, 3.25f}, {1.975f, 0.03f, 1.975f}, Eigen::Matrix3f::Identity()};
+    roof.restitution = 0.0f;
+    roof.friction = 4.0f;
+    system.colliders().add(roof);
+    return system;
+  };
+  ParticleSystem stepping = with_roof(0);
+  ParticleSystem resting = with_roof(kCheck);
+  const Eigen::Matrix3f quarter = Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Vec3f::UnitX()).toRotationMatrix();
+  for (int s = 0; s < 720; ++s) {
+    if (s == 480) {
+      for (ParticleSystem* system : {&stepping, &resting}) {
+        system->colliders().place(0, {3.25f, 0.3f, 3.25f}, quarter, Vec3f::Zero());
+      }
+    }
+    stepping.step(Integrator::symplectic_euler, kStep);
+    resting.step(Integrator::symplectic_euler, kStep);
+    // Step by step from the turn on: the flakes that fall off land where they would at any
+    // time, so only the steps between show one that fell late.
+    if (s >= 480 && hash_of(resting) != hash_of(stepping)) {
+      ADD_FAILURE() << "the runs part at step " << s;
+      break;
+    }
+  }
+  EXPECT_EQ(hash_of(resting), hash_of(stepping));
+  EXPECT_GT(resting.rested_particle_steps(), 4096u * 300u);
+  // No flake is left at the roof's old top, 0.33 m up, over what was the roof.
+  const ParticlePool& pool = resting.pool();
+  for (std::size_t i = 0; i < pool.alive(); ++i) {
+    const float x = pool.column(Attribute::px)[i], y = pool.column(Attribute::py)[i];
+    const float z = pool.column(Attribute::pz)[i];
+    const bool over_old_roof = std::abs(x - 3.25f) < 1.9f && std::abs(z - 3.25f) > 0.2f && std::abs(z - 3.25f) < 1.9f;
+    EXPECT_FALSE(over_old_roof && y > 0.3f) << "flake " << i << " still at " << y << " m";
   }
 }
 
