@@ -36,6 +36,7 @@
 #include "effects/scene/level_set_file.hpp"
 #include "emitters/rain_block.hpp"
 #include "systems/particle_system.hpp"
+#include "tests/core/colliders/height_field_grid.hpp"
 #include "tests/effects/scene/level_set_files.hpp"
 
 namespace plume::bench {
@@ -70,21 +71,10 @@ Collider rock(const Vec3f& centre, float radius) {
 
 // Rolling terrain, 129 x 129 samples over the block, up to 0.5 m high.
 Collider terrain() {
-  HeightField field;
-  field.origin = {-50.0f, 0.0f, -50.0f};
-  field.size_x = field.size_z = 100.0f;
-  field.height = 0.5f;
-  field.columns = field.rows = 129;
-  auto grey = std::make_shared<std::vector<float>>(field.columns * field.rows);
-  for (std::size_t j = 0; j < field.rows; ++j) {
-    for (std::size_t i = 0; i < field.columns; ++i) {
-      (*grey)[j * field.columns + i] =
-          0.25f * (2.0f + std::sin(0.3f * static_cast<float>(i)) + std::cos(0.2f * static_cast<float>(j)));
-    }
-  }
-  field.grey = grey;
   Collider c;
-  c.shape = field;
+  c.shape = test::square_height_field({-50.0f, 0.0f, -50.0f}, 100.0f, 0.5f, 129, [](std::size_t i, std::size_t j) {
+    return 0.25f * (2.0f + std::sin(0.3f * static_cast<float>(i)) + std::cos(0.2f * static_cast<float>(j)));
+  });
   c.restitution = 0.2f;
   c.friction = 0.5f;
   return c;

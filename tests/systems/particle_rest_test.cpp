@@ -17,6 +17,7 @@
 
 #include "core/pool_hash.hpp"
 #include "systems/particle_system.hpp"
+#include "tests/core/colliders/height_field_grid.hpp"
 
 namespace plume {
 namespace {
@@ -110,19 +111,11 @@ TEST(ParticleRest, AColliderSweepingThroughRestingFlakesMeetsThemAsIfTheyAllStep
 // colliders can hold them. The eddies do not drift, so a flake held once is held for good.
 ParticleSystem on_colliders(float roof_friction, std::uint32_t check_every) {
   ParticleSystem system = flakes(0.5f, 0.0f, {0.0f, 0.0f, 0.0f}, 0.0f, 0.0f, true, check_every);
-  HeightField field;
-  field.origin = {-1.0f, 0.05f, -1.0f};
-  field.size_x = field.size_z = 8.5f;
-  field.height = 0.3f;
-  field.columns = field.rows = 17;
-  std::vector<float> grey(17 * 17);
-  for (std::size_t k = 0; k < grey.size(); ++k) {
-    const float u = static_cast<float>(k % 17) / 16.0f - 0.5f, v = static_cast<float>(k / 17) / 16.0f - 0.5f;
-    grey[k] = std::exp(-8.0f * (u * u + v * v));
-  }
-  field.grey = std::make_shared<const std::vector<float>>(grey);
   Collider terrain;
-  terrain.shape = field;
+  terrain.shape = test::square_height_field({-1.0f, 0.05f, -1.0f}, 8.5f, 0.3f, 17, [](std::size_t i, std::size_t j) {
+    const float u = static_cast<float>(i) / 16.0f - 0.5f, v = static_cast<float>(j) / 16.0f - 0.5f;
+    return std::exp(-8.0f * (u * u + v * v));
+  });
   terrain.restitution = 0.0f;
   terrain.friction = 4.0f;
   Collider rock;

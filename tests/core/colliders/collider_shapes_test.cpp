@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/colliders/collider.hpp"
+#include "tests/core/colliders/height_field_grid.hpp"
 
 namespace plume {
 namespace {
@@ -111,16 +112,9 @@ TEST(ColliderShapes, HeightFieldEntryCatchesADipBetweenSamples) {
 
 TEST(ColliderShapes, HeightFieldEntryAcrossManyCellsIsWhereDenseSamplingFindsIt) {
   // Rolling terrain, 33 x 33 samples over 8 m: long slanted steps cross a dozen cells.
-  HeightField field;
-  field.origin = {-4, 1, -4};
-  field.size_x = field.size_z = 8;
-  field.height = 0.6f;
-  field.columns = field.rows = 33;
-  std::vector<float> grey(33 * 33);
-  for (std::size_t k = 0; k < grey.size(); ++k) {
-    grey[k] = 0.5f + 0.25f * std::sin(0.7f * static_cast<float>(k % 33)) * std::cos(0.5f * static_cast<float>(k / 33));
-  }
-  field.grey = std::make_shared<const std::vector<float>>(grey);
+  const HeightField field = test::square_height_field({-4, 1, -4}, 8, 0.6f, 33, [](std::size_t i, std::size_t j) {
+    return 0.5f + 0.25f * std::sin(0.7f * static_cast<float>(i)) * std::cos(0.5f * static_cast<float>(j));
+  });
   int hits = 0;
   for (int k = 0; k < 200; ++k) {
     const float a = 0.1f * static_cast<float>(k);
