@@ -22,10 +22,8 @@ inline std::vector<float> interleaved_rain_state(std::size_t n) {
   ParticlePool pool({n, {}});
   spawn_rain_block(pool, n);
   std::vector<float> state(6 * n);
-  const Attribute columns[6] = {Attribute::px, Attribute::py, Attribute::pz,
-                                Attribute::vx, Attribute::vy, Attribute::vz};
-  for (std::size_t c = 0; c < 6; ++c) {
-    const float* column = pool.column(columns[c]);
+  for (std::size_t c = 0; c < kStateAttributes.size(); ++c) {
+    const float* column = pool.column(kStateAttributes[c]);
     for (std::size_t i = 0; i < n; ++i) state[6 * i + c] = column[i];
   }
   return state;

@@ -20,9 +20,6 @@
 namespace plume::bench {
 namespace {
 
-constexpr std::array<Attribute, 6> kState = {Attribute::px, Attribute::py, Attribute::pz,
-                                             Attribute::vx, Attribute::vy, Attribute::vz};
-
 // Every this many steps the state is checked, untimed.
 constexpr int kCheckEvery = 16;
 
@@ -41,9 +38,9 @@ void w4(benchmark::State& state, Integrator method) {
   ParticleSystem cloth = w4_cloth(side);
   ParticlePool& pool = cloth.pool();
   std::vector<std::vector<float>> start;
-  for (Attribute a : kState) start.emplace_back(pool.column(a), pool.column(a) + pool.alive());
+  for (Attribute a : kStateAttributes) start.emplace_back(pool.column(a), pool.column(a) + pool.alive());
   const auto restart = [&] {
-    for (std::size_t c = 0; c < kState.size(); ++c) std::copy(start[c].begin(), start[c].end(), pool.column(kState[c]));
+    for (std::size_t c = 0; c < kStateAttributes.size(); ++c) std::copy(start[c].begin(), start[c].end(), pool.column(kStateAttributes[c]));
     cloth.spring_history().clear();  // BDF2's history is of the state just replaced
   };
   arena().execute([&] { cloth.step(method, kW4Step); });  // warm-up sizes the scratch

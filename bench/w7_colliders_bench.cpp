@@ -94,9 +94,6 @@ ColliderSet w7_colliders() {
   return set;
 }
 
-constexpr Attribute kSettledState[] = {Attribute::px, Attribute::py, Attribute::pz,
-                                       Attribute::vx, Attribute::vy, Attribute::vz};
-
 // With contact_budget > 0 the system keeps its impacts, that many a step.
 void run(benchmark::State& state, ParticleModel model, std::size_t n, std::size_t contact_budget = 0) {
   ParticleSystem system({n, {}}, std::move(model));
@@ -132,7 +129,7 @@ const std::vector<std::vector<float>>& settled_w7_block() {
       for (int s = 0; s < 720; ++s) system.step(Integrator::euler, kStep);
     });
     std::vector<std::vector<float>> state;
-    for (const Attribute a : kSettledState) {
+    for (const Attribute a : kStateAttributes) {
       const float* column = system.pool().column(a);
       state.emplace_back(column, column + system.pool().alive());
     }
@@ -149,7 +146,7 @@ void run_settled(benchmark::State& state, std::uint32_t rest_check_every) {
   ParticleSystem system({settled[0].size(), {}}, std::move(model));
   spawn_rain_block(system.pool(), settled[0].size());
   for (std::size_t k = 0; k < settled.size(); ++k) {
-    std::copy(settled[k].begin(), settled[k].end(), system.pool().column(kSettledState[k]));
+    std::copy(settled[k].begin(), settled[k].end(), system.pool().column(kStateAttributes[k]));
   }
   arena().execute([&] { system.step(Integrator::euler, kStep); });  // warm-up sizes the scratch
   for (auto _ : state) arena().execute([&] { system.step(Integrator::euler, kStep); });

@@ -11,6 +11,7 @@
 // when the description names them. Force accumulators are not stored per particle: the
 // solver keeps them in scratch (per cache-sized chunk, or pool-wide for spring systems),
 // so they never travel to memory and back.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -29,6 +30,9 @@ enum class Attribute : std::uint8_t {
   count
 };
 inline constexpr std::size_t kAttributeCount = static_cast<std::size_t>(Attribute::count);
+// The state of a point mass: position and velocity, in that order.
+inline constexpr std::array<Attribute, 6> kStateAttributes = {Attribute::px, Attribute::py, Attribute::pz,
+                                                              Attribute::vx, Attribute::vy, Attribute::vz};
 
 // Groups of columns an effect can ask for.
 enum class ColumnGroup : std::uint32_t {

@@ -11,10 +11,8 @@ void hash_pool(const ParticlePool& pool, StateHash& hash) {
   std::iota(order.begin(), order.end(), std::size_t{0});
   const std::uint64_t* serial = pool.serial();
   std::sort(order.begin(), order.end(), [serial](std::size_t a, std::size_t b) { return serial[a] < serial[b]; });
-  const Attribute columns[6] = {Attribute::px, Attribute::py, Attribute::pz,
-                                Attribute::vx, Attribute::vy, Attribute::vz};
   for (std::size_t i : order) {
-    for (Attribute a : columns) hash.add(pool.column(a)[i]);
+    for (Attribute a : kStateAttributes) hash.add(pool.column(a)[i]);
   }
 }
 

@@ -43,7 +43,7 @@ double max_spring_stretch(const ParticleSystem& system) {
 }
 
 bool state_is_finite(const ParticlePool& pool) {
-  for (Attribute a : {Attribute::px, Attribute::py, Attribute::pz, Attribute::vx, Attribute::vy, Attribute::vz}) {
+  for (Attribute a : kStateAttributes) {
     const float* c = pool.column(a);
     for (std::size_t i = 0; i < pool.alive(); ++i) {
       if (!std::isfinite(c[i])) return false;

@@ -82,22 +82,21 @@ void ColliderGrid::build(std::span<const Aabb> bounds) {
 void ColliderGrid::screen(const float* x0, const float* y0, const float* z0, const float* x, const float* y,
                           const float* z, std::size_t count, std::uint32_t* maybe) const noexcept {
   if (cell_start_.empty()) return;
+  // cell_of and index with the grid's members in locals: read through `this` beside the
+  // stores to `maybe`, they would keep the loop from vectorising.
   const float lx = domain_.lo.x(), ly = domain_.lo.y(), lz = domain_.lo.z();
   const float ix = inverse_cell_.x(), iy = inverse_cell_.y(), iz = inverse_cell_.z();
   const float mx = static_cast<float>(counts_[0] - 1), my = static_cast<float>(counts_[1] - 1),
               mz = static_cast<float>(counts_[2] - 1);
-  const std::int32_t nx = counts_[0], ny = counts_[1];
+  const int nx = counts_[0], ny = counts_[1];
   const float *ulx = union_lo_[0].data(), *uly = union_lo_[1].data(), *ulz = union_lo_[2].data();
   const float *uhx = union_hi_[0].data(), *uhy = union_hi_[1].data(), *uhz = union_hi_[2].data();
-  // cell_of without branches: a NaN falls in cell 0 (std::max(0, NaN) is 0), infinities in
-  // the border cells.
-  const auto cell = [](float p, float lo, float inverse, float last) {
-    return static_cast<std::int32_t>(std::min(last, std::max(0.0f, (p - lo) * inverse)));
+  const auto cell = [&](float px, float py, float pz) {
+    return (axis_cell(pz, lz, iz, mz) * ny + axis_cell(py, ly, iy, my)) * nx + axis_cell(px, lx, ix, mx);
   };
   const auto u = [](bool b) { return static_cast<std::uint32_t>(b); };
   for (std::size_t g = 0; g < count; ++g) {
-    const std::int32_t from = (cell(z0[g], lz, iz, mz) * ny + cell(y0[g], ly, iy, my)) * nx + cell(x0[g], lx, ix, mx);
-    const std::int32_t to = (cell(z[g], lz, iz, mz) * ny + cell(y[g], ly, iy, my)) * nx + cell(x[g], lx, ix, mx);
+    const int from = cell(x0[g], y0[g], z0[g]), to = cell(x[g], y[g], z[g]);
     const std::uint32_t overlaps =
         u(ulx[to] <= std::max(x[g], x0[g])) & u(std::min(x[g], x0[g]) <= uhx[to]) &
         u(uly[to] <= std::max(y[g], y0[g])) & u(std::min(y[g], y0[g]) <= uhy[to]) &

@@ -61,10 +61,15 @@ class ColliderGrid {
   struct Cell {
     int x, y, z;
   };
+  // A point's cell along one axis, without branches, so that screen's loop vectorises: a NaN
+  // falls in cell 0 (std::max(0, NaN) is 0), points beyond the grid, infinities too, in its
+  // border cells.
+  [[nodiscard]] static int axis_cell(float p, float lo, float inverse, float last) noexcept {
+    return static_cast<int>(std::min(last, std::max(0.0f, (p - lo) * inverse)));
+  }
   [[nodiscard]] Cell cell_of(const Vec3f& p) const noexcept {
     const auto axis = [&](int k) {
-      const float u = (p[k] - domain_.lo[k]) * inverse_cell_[k];
-      return u <= 0.0f ? 0 : (u >= static_cast<float>(counts_[k] - 1) ? counts_[k] - 1 : static_cast<int>(u));
+      return axis_cell(p[k], domain_.lo[k], inverse_cell_[k], static_cast<float>(counts_[k] - 1));
     };
     return {axis(0), axis(1), axis(2)};
   }
