@@ -7,6 +7,9 @@
 // each method's largest stable step); the explicit methods' state runs off to infinity
 // within a few steps, so whenever it is no longer finite the cloth is put back to its
 // starting state, untimed, and the benchmark times the arithmetic of steps on a sane state.
+// Every run times the same stretch, steps 2 to 241 (the first four seconds): an implicit
+// step's cost falls as the cloth settles (fewer conjugate-gradient iterations), so a count
+// of steps left to the benchmark library would time a faster build over later, cheaper steps.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -22,6 +25,7 @@ namespace {
 
 // Every this many steps the state is checked, untimed.
 constexpr int kCheckEvery = 16;
+constexpr benchmark::IterationCount kTimedSteps = 240;
 
 // E(2 s) - E(0) in joules, stepped untimed on a fresh cloth.
 double energy_change_in_two_seconds(std::uint32_t side, Integrator method) {
@@ -73,6 +77,7 @@ void register_w4() {
   for (Integrator method : kAllIntegrators) {
     benchmark::RegisterBenchmark(("W4/" + std::string(name(method))).c_str(), w4, method)
         ->Arg(64)
+        ->Iterations(kTimedSteps)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }

@@ -29,10 +29,15 @@ constexpr float kSmoothing = 0.8f;
 // 1.5 (below 2, where the two-level cycle would stop contracting) cut the 64 x 64 cloth's
 // iterations from 44 to 36 a step (29 to 25 with the W-cycle).
 constexpr float kCoarseScale = 1.5f;
-// Block rows a task, as in the block-sparse product: ~50 us of work.
+// Block rows a task when the levels are refreshed, as in the block-sparse product: ~50 us of
+// work.
 constexpr std::size_t kRowGrain = 512;
-// Aggregates a task in the Galerkin sum and the restriction: ~a dozen rows each.
+// Aggregates a task in the Galerkin sum: ~a dozen rows each.
 constexpr std::size_t kAggregateGrain = 48;
+// A cycle's passes run in the solve's team, in blocks of ~3 us: 128 block rows (a 64 x 64
+// cloth's finest level is 32 blocks, its second level 7), or 32 aggregates.
+constexpr std::size_t kCycleRows = 128;
+constexpr std::size_t kCycleAggregates = 32;
 
 }  // namespace
 
@@ -182,14 +187,14 @@ void AggregationMultigrid::update() {
   coarsest_factor_.compute(coarsest_);
 }
 
-void AggregationMultigrid::apply(const double* r, double* z) {
+void AggregationMultigrid::apply(const double* r, double* z, PassTeam& team) {
   if (levels_.empty()) return;
   if (levels_.size() == 1) {
     const auto n = static_cast<Eigen::Index>(coarsest_solution_.size());
     Eigen::Map<Eigen::VectorXd>(z, n) = coarsest_factor_.solve(Eigen::Map<const Eigen::VectorXd>(r, n));
     return;
   }
-  cycle(0, r, z);
+  cycle(0, team, r, z);
 }
 
 // z = A^-1 r on the last level, by its dense factor in double.
@@ -205,7 +210,7 @@ void AggregationMultigrid::solve_coarsest(Level& level) {
 
 // The V-cycle from level k down, for level k's r into its z. On the fine level, r comes from
 // `fine_r` and z goes to `fine_z` (doubles, three a row), converted in the smoothing passes.
-void AggregationMultigrid::cycle(std::size_t k, const double* fine_r, double* fine_z) {
+void AggregationMultigrid::cycle(std::size_t k, PassTeam& team, const double* fine_r, double* fine_z) {
   Level& level = levels_[k];
   if (k + 1 == levels_.size()) {
     solve_coarsest(level);
@@ -216,7 +221,7 @@ void AggregationMultigrid::cycle(std::size_t k, const double* fine_r, double* fi
   Row* r = level.r.data();
   Row* w = level.w.data();
   // Pre-smoothing from zero: w = s D^-1 r.
-  parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
+  team.pass(a.rows(), kCycleRows, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       if (fine_r) {
         const double* in = fine_r + 3 * i;
@@ -226,7 +231,7 @@ void AggregationMultigrid::cycle(std::size_t k, const double* fine_r, double* fi
     }
   });
   // Restriction of the residual: r_c = P^T (r - A w).
-  parallel_blocks(next.matrix.rows(), kAggregateGrain, [&](std::size_t begin, std::size_t end) {
+  team.pass(next.matrix.rows(), kCycleAggregates, [&](std::size_t begin, std::size_t end) {
     for (std::size_t g = begin; g < end; ++g) {
       Row sum = Row::Zero();
       for (std::uint32_t m = level.member_start[g]; m < level.member_start[g + 1]; ++m) {
@@ -236,7 +241,7 @@ void AggregationMultigrid::cycle(std::size_t k, const double* fine_r, double* fi
       next.r[g] = sum;
     }
   });
-  cycle(k + 1);
+  cycle(k + 1, team);
   if (k + 2 < levels_.size()) {
     // W-cycle: a second cycle on the next level's residual, z_c += B (r_c - A_c z_c). The
     // coarse levels are a fifth of the work and less, and their second pass took the W4
@@ -244,20 +249,20 @@ void AggregationMultigrid::cycle(std::size_t k, const double* fine_r, double* fi
     const FloatBlockMatrix& c = next.matrix;
     next.r_first = next.r;
     next.z_first = next.z;
-    parallel_blocks(c.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
+    team.pass(c.rows(), kCycleRows, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) next.r[i] = next.r_first[i] - c.row_times(i, next.z_first.data());
     });
-    cycle(k + 1);
+    cycle(k + 1, team);
     for (std::size_t i = 0; i < next.z.size(); ++i) next.z[i] += next.z_first[i];
   }
   // Prolongation, in place (each row reads only its own aggregate): u = w + s P z_c.
   const Row* coarse = next.z.data();
-  parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
+  team.pass(a.rows(), kCycleRows, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) w[i] += kCoarseScale * coarse[level.aggregate_of[i]];
   });
   // Post-smoothing: z = u + s D^-1 (r - A u).
   Row* z = level.z.data();
-  parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
+  team.pass(a.rows(), kCycleRows, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       const Row zi = w[i] + kSmoothing * FloatBlockMatrix::times(level.inverse_diagonal[i], r[i] - a.row_times(i, w));
       if (fine_z) {

@@ -46,7 +46,7 @@ class AggregationMultigrid final : public BlockPreconditioner {
   void build(const BlockSparseMatrix& fine, std::vector<std::uint8_t> strong = {});
   // Refreshes every level from the fine matrix's current values.
   void update();
-  void apply(const double* r, double* z) override;
+  void apply(const double* r, double* z, PassTeam& team) override;
 
   [[nodiscard]] std::size_t levels() const noexcept { return levels_.size(); }
 
@@ -69,7 +69,7 @@ class AggregationMultigrid final : public BlockPreconditioner {
 
   void coarsen(Level& level, Level& next);
   void galerkin(const Level& level, Level& next);
-  void cycle(std::size_t k, const double* fine_r = nullptr, double* fine_z = nullptr);
+  void cycle(std::size_t k, PassTeam& team, const double* fine_r = nullptr, double* fine_z = nullptr);
   void solve_coarsest(Level& level);
 
   const BlockSparseMatrix* fine_ = nullptr;

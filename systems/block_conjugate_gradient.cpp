@@ -3,19 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/parallel.hpp"
+#include "core/pass_team.hpp"
 
 namespace plume {
 namespace {
 
-// Rows per reduction block: 256 particles. A block is a few microseconds of work, and the
-// block boundaries, not the threads, fix the order of every sum.
+// Rows per reduction block: 256 particles. A block is a few microseconds of work, the unit a
+// team's thread claims, and the block boundaries, not the threads, fix the order of every
+// sum.
 constexpr Eigen::Index kDotBlock = 3 * 256;
-// Reduction blocks a task: ~60 us of a sparse product each, so a system of up to 1024
-// particles runs on the calling thread (its passes are too short to pay for forking, and
-// an iteration has four), and a 64 x 64 cloth splits four ways.
-constexpr std::size_t kBlocksPerTask = 4;
-constexpr auto kRowGrain = static_cast<std::size_t>(kBlocksPerTask * kDotBlock);
 
 Eigen::Index blocks_of(Eigen::Index n) { return (n + kDotBlock - 1) / kDotBlock; }
 
@@ -27,10 +23,10 @@ void BlockConjugateGradient::reserve(Eigen::Index unknowns) {
 }
 
 template <class Fn>
-BlockConjugateGradient::Sums BlockConjugateGradient::reduce(Eigen::Index n, Fn&& fn) {
+BlockConjugateGradient::Sums BlockConjugateGradient::reduce(PassTeam& team, Eigen::Index n, Fn&& fn) {
   const auto blocks = static_cast<std::size_t>(blocks_of(n));
-  // Each reduction block is its own serial sum, whichever task runs it.
-  parallel_blocks(blocks, kBlocksPerTask, [&](std::size_t b, std::size_t e) {
+  // Each reduction block is its own serial sum, whichever thread runs it.
+  team.pass(blocks, 1, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       const auto begin = static_cast<Eigen::Index>(k) * kDotBlock;
       partial_[k] = fn(begin, std::min(n, begin + kDotBlock));
@@ -47,10 +43,19 @@ BlockConjugateGradient::Sums BlockConjugateGradient::reduce(Eigen::Index n, Fn&&
 BlockConjugateGradient::Result BlockConjugateGradient::solve(const BlockSparseMatrix& a, BlockPreconditioner& m,
                                                              const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                                              double tolerance, int max_iterations) {
+  if (r_.size() != b.size()) reserve(b.size());
+  Result result;
+  PassTeam::run([&](PassTeam& team) { result = iterate(team, a, m, b, x, tolerance, max_iterations); });
+  return result;
+}
+
+BlockConjugateGradient::Result BlockConjugateGradient::iterate(PassTeam& team, const BlockSparseMatrix& a,
+                                                               BlockPreconditioner& m, const Eigen::VectorXd& b,
+                                                               Eigen::VectorXd& x, double tolerance, int max_iterations) {
   const Eigen::Index n = b.size();
-  if (r_.size() != n) reserve(n);
+  const auto reduce = [&](auto&& fn) { return this->reduce(team, n, fn); };
   const auto dot = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
-    return reduce(n, [&](Eigen::Index begin, Eigen::Index end) {
+    return reduce([&](Eigen::Index begin, Eigen::Index end) {
              return Sums{u.segment(begin, end - begin).dot(v.segment(begin, end - begin)), 0.0};
            }).first;
   };
@@ -66,24 +71,24 @@ BlockConjugateGradient::Result BlockConjugateGradient::solve(const BlockSparseMa
     x.setZero();
     return {0, 0.0};
   }
-  double rr = reduce(n, [&](Eigen::Index begin, Eigen::Index end) {
+  double rr = reduce([&](Eigen::Index begin, Eigen::Index end) {
                 product(begin, end, x);
                 const auto i = begin, k = end - begin;
                 r_.segment(i, k) = b.segment(i, k) - q_.segment(i, k);
                 return Sums{r_.segment(i, k).squaredNorm(), 0.0};
               }).first;
-  m.apply(r_.data(), z_.data());
+  m.apply(r_.data(), z_.data(), team);
   double rz = dot(r_, z_);
   p_ = z_;
   const double threshold = tolerance * b_norm;
   int iteration = 0;
   while (iteration < max_iterations && std::sqrt(rr) > threshold) {
-    const double pq = reduce(n, [&](Eigen::Index begin, Eigen::Index end) {
+    const double pq = reduce([&](Eigen::Index begin, Eigen::Index end) {
                         product(begin, end, p_);
                         return Sums{p_.segment(begin, end - begin).dot(q_.segment(begin, end - begin)), 0.0};
                       }).first;
     const double alpha = rz / pq;
-    rr = reduce(n, [&, alpha](Eigen::Index begin, Eigen::Index end) {
+    rr = reduce([&, alpha](Eigen::Index begin, Eigen::Index end) {
            const auto i = begin, k = end - begin;
            x.segment(i, k) += alpha * p_.segment(i, k);
            r_.segment(i, k) -= alpha * q_.segment(i, k);
@@ -91,11 +96,11 @@ BlockConjugateGradient::Result BlockConjugateGradient::solve(const BlockSparseMa
          }).first;
     ++iteration;
     if (std::sqrt(rr) <= threshold) break;
-    m.apply(r_.data(), z_.data());
+    m.apply(r_.data(), z_.data(), team);
     const double rz_next = dot(r_, z_);
     const double beta = rz_next / rz;
     rz = rz_next;
-    parallel_blocks(static_cast<std::size_t>(n), kRowGrain, [&](std::size_t begin, std::size_t end) {
+    team.pass(static_cast<std::size_t>(n), static_cast<std::size_t>(kDotBlock), [&](std::size_t begin, std::size_t end) {
       const auto i = static_cast<Eigen::Index>(begin), k = static_cast<Eigen::Index>(end - begin);
       p_.segment(i, k) = z_.segment(i, k) + beta * p_.segment(i, k);
     });

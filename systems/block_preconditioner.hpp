@@ -9,15 +9,16 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/parallel.hpp"
+#include "core/pass_team.hpp"
 
 namespace plume {
 
 class BlockPreconditioner {
  public:
   virtual ~BlockPreconditioner() = default;
-  // z = M^-1 r over 3 * rows values; writes every z, reads no z.
-  virtual void apply(const double* r, double* z) = 0;
+  // z = M^-1 r over 3 * rows values; writes every z, reads no z. Its parallel passes run in
+  // the team of the solve that calls it.
+  virtual void apply(const double* r, double* z, PassTeam& team) = 0;
 };
 
 class BlockJacobi final : public BlockPreconditioner {
@@ -25,8 +26,8 @@ class BlockJacobi final : public BlockPreconditioner {
   // inverse[i] is the inverse of A's i-th diagonal block; it must outlive the use.
   explicit BlockJacobi(const std::vector<Eigen::Matrix3d>& inverse) : inverse_(inverse) {}
 
-  void apply(const double* r, double* z) override {
-    parallel_blocks(inverse_.size(), kStreamGrain, [&](std::size_t begin, std::size_t end) {
+  void apply(const double* r, double* z, PassTeam& team) override {
+    team.pass(inverse_.size(), kRowBlock, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
         Eigen::Map<Eigen::Vector3d>(z + 3 * i) = inverse_[i] * Eigen::Map<const Eigen::Vector3d>(r + 3 * i);
       }
@@ -34,6 +35,8 @@ class BlockJacobi final : public BlockPreconditioner {
   }
 
  private:
+  // A block of rows is ~1 us of 3x3 products.
+  static constexpr std::size_t kRowBlock = 1024;
   const std::vector<Eigen::Matrix3d>& inverse_;
 };
 

@@ -35,13 +35,13 @@ struct FloatBlockMatrix : BlockPattern {
   }
 
   // (A x) of block row i.
-  [[nodiscard]] Row row_times(std::size_t i, const Row* x) const noexcept {
+  [[nodiscard, gnu::always_inline]] Row row_times(std::size_t i, const Row* x) const noexcept {
     Row sum = Row::Zero();
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) sum += times(blocks[k], x[column[k]]);
     return sum;
   }
 
-  static Row times(const Block& b, const Row& x) noexcept {
+  [[gnu::always_inline]] static Row times(const Block& b, const Row& x) noexcept {
     return b.col(0) * x[0] + b.col(1) * x[1] + b.col(2) * x[2];
   }
   static Block padded(const Eigen::Matrix3d& m) noexcept {

@@ -23,19 +23,24 @@ constexpr int kMaxIterations = 1000;
 // stiff as the particle's stiffest.
 constexpr float kStrongCoupling = 0.5f;
 
-// df_a/dx_a and df_a/dv_a of one spring, seen from its end a (symmetric in a and b).
-struct SpringJacobian {
-  Mat3 dx;
-  Mat3 dv;
+// One spring seen from its end a, linearised: with u the unit vector from b to a, l its
+// length and t = max(0, 1 - rest / l) (no transverse stiffness while slack),
+//   df_a/dx_a = -(across I + along u u^T),  across = k_s t,  along = k_s (1 - t),
+//   df_a/dv_a = -k_d u u^T,
+// both symmetric and the same seen from b. Each is a multiple of I plus one of u u^T, so
+// the coupling and its product with a vector take a few scalars instead of 3x3 products.
+struct SpringLinearisation {
+  Vec3 u = Vec3::Zero();
+  double across = 0.0, along = 0.0;
 };
 
-SpringJacobian spring_jacobian(const DampedSpring& s, const Vec3& l) {
-  const double length = l.norm();
-  if (!(length > 0.0)) return {Mat3::Zero(), Mat3::Zero()};
-  const Vec3 u = l / length;
-  const Mat3 uu = u * u.transpose();
-  const double transverse = std::max(0.0, 1.0 - s.rest_length / length);
-  return {-s.stiffness * (transverse * (Mat3::Identity() - uu) + uu), -s.damping * uu};
+SpringLinearisation linearise(const DampedSpring& s, const Vec3& l) {
+  const double length_squared = l.squaredNorm();
+  if (!(length_squared > 0.0)) return {};  // coincident ends: no direction, no stiffness
+  const double inverse_length = 1.0 / std::sqrt(length_squared);
+  const double t = std::max(0.0, 1.0 - s.rest_length * inverse_length);
+  const double across = s.stiffness * t;
+  return {l * inverse_length, across, s.stiffness - across};
 }
 
 Vec3 at(const ParticleSpan& s, std::size_t i) { return {s.x[i], s.y[i], s.z[i]}; }
@@ -208,17 +213,18 @@ void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpa
       for (std::size_t k = 0; k < codes.size(); ++k) {
         const DampedSpring& s = springs.springs()[codes[k] / 2];
         const std::uint32_t j = (codes[k] & 1u) ? s.a : s.b;
-        const SpringJacobian jac = spring_jacobian(s, xi - at(state, j));
-        const Mat3 coupling = b * jac.dv + b * b * jac.dx;
+        const SpringLinearisation spring = linearise(s, xi - at(state, j));
+        // C = b df/dv + b^2 df/dx = -(b^2 across) I - (b k_d + b^2 along) u u^T.
+        Mat3 coupling = (-(b * s.damping + b * b * spring.along) * spring.u) * spring.u.transpose();
+        coupling.diagonal().array() -= b * b * spring.across;
         diagonal -= coupling;
         if (const std::int32_t block = block_of_incidence_[incidence_start_[i] + k]; block >= 0) {
           system_.blocks[static_cast<std::size_t>(block)] += coupling;
         }
-        if (bdf2) {
-          rhs += b * (jac.dx * (b * (vi - velocity_at(state, j)) + moved_i - moved(j)));
-        } else {
-          rhs += h * h * (jac.dx * (vi - velocity_at(state, j)));
-        }
+        // b df/dx w, for w = b (v_a - v_b), plus BDF2's (x_a - x_b) history terms.
+        Vec3 w = b * (vi - velocity_at(state, j));
+        if (bdf2) w += moved_i - moved(j);
+        rhs -= b * (spring.across * w + (spring.along * spring.u.dot(w)) * spring.u);
       }
       system_.blocks[system_.diagonal[f]] += diagonal;
       rhs_.segment<3>(static_cast<Eigen::Index>(3 * f)) = rhs;

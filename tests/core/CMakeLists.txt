@@ -23,6 +23,7 @@ plume_test_binary(plume_core_tests
   implicit_euler_test.cpp
   bdf2_test.cpp
   neighbour_grid_test.cpp
+  pass_team_test.cpp
   allocation_counter.cpp)
 # The reference problems the solvers are measured on are the accuracy study's.
 target_link_libraries(plume_core_tests PRIVATE plume::engine_internals plume::accuracy)

@@ -180,7 +180,7 @@ TEST(AggregationMultigrid, IsExactOnASystemSmallEnoughToFactorise) {
   multigrid.update();
   EXPECT_EQ(multigrid.levels(), 1u);
   Eigen::VectorXd x(b.size());
-  multigrid.apply(b.data(), x.data());
+  PassTeam::run([&](PassTeam& team) { multigrid.apply(b.data(), x.data(), team); });
   EXPECT_LE((b - dense(a) * x).norm(), 1e-10 * b.norm());
 }
 
