@@ -56,7 +56,7 @@ void AggregationMultigrid::build(const BlockSparseMatrix& fine, std::vector<std:
   for (std::size_t k = 0; k < levels_.size(); ++k) {
     Level& level = levels_[k];
     const std::size_t rows = level.matrix.rows();
-    level.inverse_diagonal.assign(rows, Block::Identity());
+    level.inverse_diagonal.assign(rows, Block::of(Eigen::Matrix3d::Identity()));
     level.r.assign(rows, Row::Zero());
     level.w.assign(rows, Row::Zero());
     // The finest level writes its correction to the caller's doubles; only the levels between
@@ -147,7 +147,7 @@ void AggregationMultigrid::galerkin(const Level& level, Level& next) {
   FloatBlockMatrix& c = next.matrix;
   parallel_blocks(c.rows(), kAggregateGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t g = begin; g < end; ++g) {
-      for (std::uint32_t k = c.row_start[g]; k < c.row_start[g + 1]; ++k) c.blocks[k].setZero();
+      for (std::uint32_t k = c.row_start[g]; k < c.row_start[g + 1]; ++k) c.blocks[k] = Block{};
       for (std::uint32_t m = level.member_start[g]; m < level.member_start[g + 1]; ++m) {
         const std::uint32_t i = level.members[m];
         for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) c.blocks[level.coarse_block[k]] += a.blocks[k];
@@ -163,7 +163,7 @@ void AggregationMultigrid::update() {
   const BlockSparseMatrix& fine = *fine_;
   FloatBlockMatrix& top = levels_[0].matrix;
   parallel_blocks(fine.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
-    for (std::uint32_t k = fine.row_start[begin]; k < fine.row_start[end]; ++k) top.blocks[k] = FloatBlockMatrix::padded(fine.blocks[k]);
+    for (std::uint32_t k = fine.row_start[begin]; k < fine.row_start[end]; ++k) top.blocks[k] = Block::of(fine.blocks[k]);
   });
   for (std::size_t k = 0; k + 1 < levels_.size(); ++k) galerkin(levels_[k], levels_[k + 1]);
   for (std::size_t k = 0; k + 1 < levels_.size(); ++k) {
@@ -171,8 +171,7 @@ void AggregationMultigrid::update() {
     const FloatBlockMatrix& a = level.matrix;
     parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
-        const Eigen::Matrix3d d = a.blocks[a.diagonal[i]].topRows<3>().cast<double>();
-        level.inverse_diagonal[i] = FloatBlockMatrix::padded(d.inverse());
+        level.inverse_diagonal[i] = Block::of(a.blocks[a.diagonal[i]].matrix().inverse());
       }
     });
   }
@@ -181,7 +180,7 @@ void AggregationMultigrid::update() {
   for (std::size_t i = 0; i < last.rows(); ++i) {
     for (std::uint32_t k = last.row_start[i]; k < last.row_start[i + 1]; ++k) {
       coarsest_.block<3, 3>(static_cast<Eigen::Index>(3 * i), static_cast<Eigen::Index>(3 * last.column[k])) =
-          levels_.size() == 1 ? fine.blocks[k] : Eigen::Matrix3d(last.blocks[k].topRows<3>().cast<double>());
+          levels_.size() == 1 ? fine.blocks[k] : last.blocks[k].matrix();
     }
   }
   coarsest_factor_.compute(coarsest_);

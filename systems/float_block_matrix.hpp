@@ -1,9 +1,13 @@
 #pragma once
 // A block system in single precision, for the multigrid preconditioner
 // (aggregation_multigrid.hpp): the same block compressed rows as BlockSparseMatrix, with
-// each 3x3 block kept as three columns of four floats (the fourth zero) and each vector as
-// four floats a block row. A block times a vector is then three 4-wide multiplies and adds,
-// where a double 3x3 block takes nine scalar ones, and a block is 48 bytes instead of 72.
+// each vector as four floats a block row (the fourth zero). The spring systems' blocks are
+// symmetric (every coupling is a multiple of I plus one of u u^T, and the levels' blocks are
+// sums of those), so a block keeps its upper triangle: its diagonal and its off-diagonal
+// (a01, a12, a02), four floats each, 32 bytes where a full 3x3 block of doubles takes 72.
+// The cycle is bound by streaming the blocks through the cache, so bytes a block are its
+// cost. A block times a vector is three 4-wide multiplies and adds of lane rotations:
+//   A x = d * x + o * (x1, x2, x0) + (a02, a01, a12) * (x2, x0, x1).
 //
 // A preconditioner only has to approximate A: its rounding changes how many iterations
 // conjugate gradient takes, not the system it solves, which stays in double.
@@ -13,13 +17,39 @@
 #include <cstdint>
 #include <vector>
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 #include "systems/block_pattern.hpp"
 
 namespace plume {
 
 struct FloatBlockMatrix : BlockPattern {
-  using Block = Eigen::Matrix<float, 4, 3>;  // row 3 is zero
-  using Row = Eigen::Vector4f;               // x, y, z of one block row, and a zero
+  using Row = Eigen::Vector4f;  // x, y, z of one block row, and a zero
+
+  struct Block {
+    Row diagonal = Row::Zero();  // a00, a11, a22, 0
+    Row off = Row::Zero();       // a01, a12, a02, 0
+
+    // The upper triangle of m.
+    static Block of(const Eigen::Matrix3d& m) noexcept {
+      Block b;
+      b.diagonal << static_cast<float>(m(0, 0)), static_cast<float>(m(1, 1)), static_cast<float>(m(2, 2)), 0.0f;
+      b.off << static_cast<float>(m(0, 1)), static_cast<float>(m(1, 2)), static_cast<float>(m(0, 2)), 0.0f;
+      return b;
+    }
+    [[nodiscard]] Eigen::Matrix3d matrix() const noexcept {
+      Eigen::Matrix3d m;
+      m << diagonal[0], off[0], off[2], off[0], diagonal[1], off[1], off[2], off[1], diagonal[2];
+      return m;
+    }
+    Block& operator+=(const Block& b) noexcept {
+      diagonal += b.diagonal;
+      off += b.off;
+      return *this;
+    }
+  };
 
   std::vector<Block> blocks;
 
@@ -27,11 +57,11 @@ struct FloatBlockMatrix : BlockPattern {
   template <class ColumnsOf>
   void set_pattern(std::size_t rows, ColumnsOf&& columns_of) {
     BlockPattern::set_pattern(rows, columns_of);
-    blocks.assign(column.size(), Block::Zero());
+    blocks.assign(column.size(), Block{});
   }
   void set_pattern(const BlockPattern& p) {
     static_cast<BlockPattern&>(*this) = p;
-    blocks.assign(column.size(), Block::Zero());
+    blocks.assign(column.size(), Block{});
   }
 
   // (A x) of block row i.
@@ -42,12 +72,21 @@ struct FloatBlockMatrix : BlockPattern {
   }
 
   [[gnu::always_inline]] static Row times(const Block& b, const Row& x) noexcept {
-    return b.col(0) * x[0] + b.col(1) * x[1] + b.col(2) * x[2];
-  }
-  static Block padded(const Eigen::Matrix3d& m) noexcept {
-    Block b = Block::Zero();
-    b.topRows<3>() = m.cast<float>();
-    return b;
+#if defined(__SSE__)
+    const __m128 v = _mm_loadu_ps(x.data());
+    const __m128 o = _mm_loadu_ps(b.off.data());
+    const __m128 x_left = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 0, 2, 1));   // x1, x2, x0, 0
+    const __m128 x_right = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 1, 0, 2));  // x2, x0, x1, 0
+    const __m128 o_right = _mm_shuffle_ps(o, o, _MM_SHUFFLE(3, 1, 0, 2));  // a02, a01, a12, 0
+    const __m128 y = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_loadu_ps(b.diagonal.data()), v), _mm_mul_ps(o, x_left)),
+                                _mm_mul_ps(o_right, x_right));
+    Row out;
+    _mm_storeu_ps(out.data(), y);
+    return out;
+#else
+    return b.diagonal.cwiseProduct(x) + b.off.cwiseProduct(Row(x[1], x[2], x[0], 0.0f)) +
+           Row(b.off[2], b.off[0], b.off[1], 0.0f).cwiseProduct(Row(x[2], x[0], x[1], 0.0f));
+#endif
   }
 };
 
