@@ -180,7 +180,7 @@ void AggregationMultigrid::update() {
   for (std::size_t i = 0; i < last.rows(); ++i) {
     for (std::uint32_t k = last.row_start[i]; k < last.row_start[i + 1]; ++k) {
       coarsest_.block<3, 3>(static_cast<Eigen::Index>(3 * i), static_cast<Eigen::Index>(3 * last.column[k])) =
-          levels_.size() == 1 ? fine.blocks[k] : last.blocks[k].matrix();
+          levels_.size() == 1 ? fine.blocks[k].matrix() : last.blocks[k].matrix();
     }
   }
   coarsest_factor_.compute(coarsest_);

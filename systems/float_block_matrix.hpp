@@ -22,6 +22,7 @@
 #endif
 
 #include "systems/block_pattern.hpp"
+#include "systems/block_sparse_matrix.hpp"
 
 namespace plume {
 
@@ -37,6 +38,12 @@ struct FloatBlockMatrix : BlockPattern {
       Block b;
       b.diagonal << static_cast<float>(m(0, 0)), static_cast<float>(m(1, 1)), static_cast<float>(m(2, 2)), 0.0f;
       b.off << static_cast<float>(m(0, 1)), static_cast<float>(m(1, 2)), static_cast<float>(m(0, 2)), 0.0f;
+      return b;
+    }
+    static Block of(const BlockSparseMatrix::Block& m) noexcept {
+      Block b;
+      b.diagonal << m.diagonal.cast<float>(), 0.0f;
+      b.off << m.off.cast<float>(), 0.0f;
       return b;
     }
     [[nodiscard]] Eigen::Matrix3d matrix() const noexcept {

@@ -12,8 +12,6 @@
 namespace plume {
 namespace {
 
-using Mat3 = Eigen::Matrix3d;
-
 // A free particle's rows gather a dozen or so springs each: 64 particles a task.
 constexpr std::size_t kAssemblyGrain = 64;
 // A cap on conjugate-gradient iterations: the stiff cloths of the tests converge in a few
@@ -198,8 +196,8 @@ void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpa
   parallel_blocks(particle_of_.size(), kAssemblyGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
       const std::uint32_t i = particle_of_[f];
-      for (std::uint32_t k = system_.row_start[f]; k < system_.row_start[f + 1]; ++k) system_.blocks[k].setZero();
-      Mat3 diagonal = (mass[i] + b * drag) * Mat3::Identity();
+      for (std::uint32_t k = system_.row_start[f]; k < system_.row_start[f + 1]; ++k) system_.blocks[k] = {};
+      BlockSparseMatrix::Block diagonal = BlockSparseMatrix::Block::scaled_outer(mass[i] + b * drag, 0.0, Vec3::Zero());
       Vec3 rhs = b * Vec3(f_[0][i], f_[1][i], f_[2][i]);
       const Vec3 xi = at(state, i), vi = velocity_at(state, i);
       Vec3 moved_i = Vec3::Zero();
@@ -215,8 +213,8 @@ void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpa
         const std::uint32_t j = (codes[k] & 1u) ? s.a : s.b;
         const SpringLinearisation spring = linearise(s, xi - at(state, j));
         // C = b df/dv + b^2 df/dx = -(b^2 across) I - (b k_d + b^2 along) u u^T.
-        Mat3 coupling = (-(b * s.damping + b * b * spring.along) * spring.u) * spring.u.transpose();
-        coupling.diagonal().array() -= b * b * spring.across;
+        const BlockSparseMatrix::Block coupling = BlockSparseMatrix::Block::scaled_outer(
+            -b * b * spring.across, -(b * s.damping + b * b * spring.along), spring.u);
         diagonal -= coupling;
         if (const std::int32_t block = block_of_incidence_[incidence_start_[i] + k]; block >= 0) {
           system_.blocks[static_cast<std::size_t>(block)] += coupling;

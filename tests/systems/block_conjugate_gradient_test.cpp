@@ -39,16 +39,17 @@ BlockSparseMatrix spring_graph_system(std::size_t n, const std::vector<std::pair
   for (auto& c : columns) std::sort(c.begin(), c.end());
   BlockSparseMatrix a;
   a.set_pattern(n, [&](std::size_t i) { return std::span<const std::uint32_t>(columns[i]); });
-  const auto block = [&](std::uint32_t i, std::uint32_t j) -> Eigen::Matrix3d& {
+  const auto block = [&](std::uint32_t i, std::uint32_t j) -> BlockSparseMatrix::Block& {
     const auto first = a.column.begin() + a.row_start[i], last = a.column.begin() + a.row_start[i + 1];
     return a.blocks[static_cast<std::size_t>(std::lower_bound(first, last, j) - a.column.begin())];
   };
-  for (std::uint32_t i = 0; i < n; ++i) block(i, i) = mass * Eigen::Matrix3d::Identity();
+  const auto coupled = BlockSparseMatrix::Block::of(coupling * s);
+  for (std::uint32_t i = 0; i < n; ++i) block(i, i) = BlockSparseMatrix::Block::of(mass * Eigen::Matrix3d::Identity());
   for (auto [i, j] : edges) {
-    block(i, i) += coupling * s;
-    block(j, j) += coupling * s;
-    block(i, j) -= coupling * s;
-    block(j, i) -= coupling * s;
+    block(i, i) += coupled;
+    block(j, j) += coupled;
+    block(i, j) -= coupled;
+    block(j, i) -= coupled;
   }
   return a;
 }
@@ -70,7 +71,7 @@ BlockSparseMatrix sheet_system(std::uint32_t side, double mass, double coupling)
     }
   }
   BlockSparseMatrix a = spring_graph_system(side * side, edges, mass, coupling);
-  for (std::uint32_t c = 0; c < side; ++c) a.blocks[a.diagonal[c]] += coupling * Eigen::Matrix3d::Identity();
+  for (std::uint32_t c = 0; c < side; ++c) a.blocks[a.diagonal[c]] += BlockSparseMatrix::Block::of(coupling * Eigen::Matrix3d::Identity());
   return a;
 }
 
@@ -79,7 +80,7 @@ Eigen::MatrixXd dense(const BlockSparseMatrix& a) {
   Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, n);
   for (std::size_t i = 0; i < a.rows(); ++i) {
     for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
-      d.block<3, 3>(static_cast<Eigen::Index>(3 * i), static_cast<Eigen::Index>(3 * a.column[k])) = a.blocks[k];
+      d.block<3, 3>(static_cast<Eigen::Index>(3 * i), static_cast<Eigen::Index>(3 * a.column[k])) = a.blocks[k].matrix();
     }
   }
   return d;
@@ -87,7 +88,7 @@ Eigen::MatrixXd dense(const BlockSparseMatrix& a) {
 
 std::vector<Eigen::Matrix3d> diagonal_inverses(const BlockSparseMatrix& a) {
   std::vector<Eigen::Matrix3d> out(a.rows());
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = a.blocks[a.diagonal[i]].inverse();
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = a.blocks[a.diagonal[i]].matrix().inverse();
   return out;
 }
 
