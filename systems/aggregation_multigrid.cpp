@@ -156,17 +156,27 @@ void AggregationMultigrid::galerkin(const Level& level, Level& next) {
   });
 }
 
-// The fine values in single precision, each level's sums of them, the inverse diagonal
-// blocks (inverted in double) and the coarsest level's dense factor.
 void AggregationMultigrid::update() {
   if (levels_.empty()) return;
+  parallel_blocks(fine_->rows(), kRowGrain, [&](std::size_t begin, std::size_t end) { update_fine_rows(begin, end); });
+  update_coarse_levels();
+}
+
+// The fine rows' blocks in single precision and their diagonal blocks' inverses (inverted
+// in double).
+void AggregationMultigrid::update_fine_rows(std::size_t begin, std::size_t end) {
   const BlockSparseMatrix& fine = *fine_;
-  FloatBlockMatrix& top = levels_[0].matrix;
-  parallel_blocks(fine.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {
-    for (std::uint32_t k = fine.row_start[begin]; k < fine.row_start[end]; ++k) top.blocks[k] = Block::of(fine.blocks[k]);
-  });
+  Level& top = levels_[0];
+  for (std::uint32_t k = fine.row_start[begin]; k < fine.row_start[end]; ++k) top.matrix.blocks[k] = Block::of(fine.blocks[k]);
+  for (std::size_t i = begin; i < end; ++i) top.inverse_diagonal[i] = Block::of(fine.blocks[fine.diagonal[i]].matrix().inverse());
+}
+
+// Each coarser level's sums of the finer one's blocks, their inverse diagonal blocks and
+// the coarsest level's dense factor.
+void AggregationMultigrid::update_coarse_levels() {
+  const BlockSparseMatrix& fine = *fine_;
   for (std::size_t k = 0; k + 1 < levels_.size(); ++k) galerkin(levels_[k], levels_[k + 1]);
-  for (std::size_t k = 0; k + 1 < levels_.size(); ++k) {
+  for (std::size_t k = 1; k + 1 < levels_.size(); ++k) {
     Level& level = levels_[k];
     const FloatBlockMatrix& a = level.matrix;
     parallel_blocks(a.rows(), kRowGrain, [&](std::size_t begin, std::size_t end) {

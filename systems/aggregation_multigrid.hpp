@@ -44,8 +44,15 @@ class AggregationMultigrid final : public BlockPreconditioner {
   // Builds the levels for the fine matrix's pattern. The matrix must outlive the use.
   // strong[k] (one per fine block, or empty for all) marks the couplings aggregates follow.
   void build(const BlockSparseMatrix& fine, std::vector<std::uint8_t> strong = {});
-  // Refreshes every level from the fine matrix's current values.
+  // Refreshes every level from the fine matrix's current values: update_fine_rows over all
+  // rows, then update_coarse_levels.
   void update();
+  // Refreshes the finest level's rows [begin, end) from the fine matrix's current values.
+  // Disjoint ranges may be refreshed in parallel, so the assembly that has just written a
+  // range of rows can refresh them while they are in its cache.
+  void update_fine_rows(std::size_t begin, std::size_t end);
+  // Refreshes the coarser levels, once every fine row is refreshed.
+  void update_coarse_levels();
   void apply(const double* r, double* z, PassTeam& team) override;
 
   [[nodiscard]] std::size_t levels() const noexcept { return levels_.size(); }

@@ -169,8 +169,8 @@ void SpringImplicitEuler::step_bdf2(const ParticleModel& model, const ParticleSp
 // write the same value. As df_a/dx_b = -df_a/dx_a, each spring adds its coupling
 // C = h df_a/dv_a + h^2 df_a/dx_a to the block of a free neighbour b and takes it off the
 // diagonal block (a pinned neighbour's column has left the system), and adds
-// h^2 df_a/dx_a (v_a - v_b) to the right-hand side. The inverse diagonal blocks are the
-// preconditioner.
+// h^2 df_a/dx_a (v_a - v_b) to the right-hand side. Each task refreshes the multigrid's
+// finest level from the rows it has just written, while they are in its cache.
 void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass,
                                    const float* mass, double t, double h, const SpringHistory* bdf2) {
   const std::size_t n = state.n;
@@ -227,8 +227,9 @@ void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpa
       system_.blocks[system_.diagonal[f]] += diagonal;
       rhs_.segment<3>(static_cast<Eigen::Index>(3 * f)) = rhs;
     }
+    preconditioner_.update_fine_rows(begin, end);
   });
-  preconditioner_.update();
+  preconditioner_.update_coarse_levels();
 }
 
 // Multigrid-preconditioned conjugate gradient for dv, warm-started from the last step's.
