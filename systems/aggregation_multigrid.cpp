@@ -232,10 +232,7 @@ void AggregationMultigrid::cycle(std::size_t k, PassTeam& team, const double* fi
   // Pre-smoothing from zero: w = s D^-1 r.
   team.pass(a.rows(), kCycleRows, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      if (fine_r) {
-        const double* in = fine_r + 3 * i;
-        r[i] = Row(static_cast<float>(in[0]), static_cast<float>(in[1]), static_cast<float>(in[2]), 0.0f);
-      }
+      if (fine_r) r[i] = FloatBlockMatrix::row_of(fine_r + 3 * i);
       w[i] = kSmoothing * FloatBlockMatrix::times(level.inverse_diagonal[i], r[i]);
     }
   });

@@ -17,8 +17,8 @@
 #include <cstdint>
 #include <vector>
 
-#if defined(__SSE__)
-#include <xmmintrin.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
 #endif
 
 #include "systems/block_pattern.hpp"
@@ -71,6 +71,20 @@ struct FloatBlockMatrix : BlockPattern {
     blocks.assign(column.size(), Block{});
   }
 
+  // The row (x, y, z, 0) of three doubles, built in a register: a row assembled in memory by
+  // three narrow stores and read back by one wide load stalls on the failed forwarding.
+  [[gnu::always_inline]] static Row row_of(const double* xyz) noexcept {
+    Row out;
+#if defined(__SSE2__)
+    const __m128 xy = _mm_cvtpd_ps(_mm_loadu_pd(xyz));
+    const __m128 z = _mm_cvtpd_ps(_mm_load_sd(xyz + 2));
+    _mm_storeu_ps(out.data(), _mm_movelh_ps(xy, z));
+#else
+    out << static_cast<float>(xyz[0]), static_cast<float>(xyz[1]), static_cast<float>(xyz[2]), 0.0f;
+#endif
+    return out;
+  }
+
   // (A x) of block row i.
   [[nodiscard, gnu::always_inline]] Row row_times(std::size_t i, const Row* x) const noexcept {
     Row sum = Row::Zero();
@@ -79,7 +93,7 @@ struct FloatBlockMatrix : BlockPattern {
   }
 
   [[gnu::always_inline]] static Row times(const Block& b, const Row& x) noexcept {
-#if defined(__SSE__)
+#if defined(__SSE2__)
     const __m128 v = _mm_loadu_ps(x.data());
     const __m128 o = _mm_loadu_ps(b.off.data());
     const __m128 x_left = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 0, 2, 1));   // x1, x2, x0, 0
