@@ -9,7 +9,7 @@
 // the scheduler. Each thread has a slot: a pass gives each slot a fixed share of its blocks,
 // the same rows every pass, so a thread's rows stay in its own cache, and a thread claims
 // its own blocks from its own slot (no shared counter to fight over). A thread that runs out
-// takes blocks from the other slots. The thread that runs the sequence (the leader) works on
+// takes blocks from the back of the other slots. The thread that runs the sequence (the leader) works on
 // every pass and never waits for a helper that has not joined: a team whose helpers never
 // start (one thread, or all of them busy elsewhere) finishes alone.
 //
@@ -19,9 +19,9 @@
 // throw, and a body must run its parallel work as passes: a tbb::parallel_for inside it would
 // find the helpers spinning and run on the leader alone.
 //
-// Synchronisation: a slot's word holds the pass's generation, the end of the slot's share and
-// its next unclaimed block, taken by compare-and-swap, so a claim is checked against the
-// generation and the share it was made in. The pass's function is written into the slot
+// Synchronisation: a slot's word holds the pass's generation and the bounds of the slot's
+// unclaimed blocks, [next, end), moved by compare-and-swap, so a claim is checked against
+// the generation and the share it was made in. The pass's function is written into the slot
 // before the word is published (release) and read only by a thread that has claimed a block
 // through that word (acquire). A helper reports the blocks it ran in a generation when it
 // has no more (release); the leader adds the reports of the pass's generation (acquire) and
@@ -101,7 +101,7 @@ class PassTeam {
   static constexpr std::uint64_t kField = std::uint64_t{1} << 16;  // blocks in a pass, at most
 
   struct alignas(64) Slot {
-    std::atomic<std::uint64_t> claim{0};  // generation << 32 | end << 16 | next
+    std::atomic<std::uint64_t> claim{0};  // generation << 32 | end << 16 | next: [next, end) unclaimed
     const void* job = nullptr;            // the pass, for the thread that claims a block here
     Invoke invoke = nullptr;
   };
@@ -122,11 +122,15 @@ class PassTeam {
     for (std::size_t i = 0; i < size_; ++i) {
       Slot& slot = slots_[(me + i) % size_];
       std::uint64_t word = slot.claim.load(std::memory_order_acquire);
+      // A thread takes its own blocks from the front and another's from the back, so the
+      // two meet only at the last block and a taken block is one its owner would reach last.
+      const bool own = i == 0;
       for (;;) {
         const std::uint64_t next = word & 0xffffu, end = (word >> 16) & 0xffffu;
         if (word >> 32 != generation || next >= end) break;
-        if (slot.claim.compare_exchange_weak(word, word + 1, std::memory_order_acq_rel, std::memory_order_acquire)) {
-          slot.invoke(slot.job, static_cast<std::size_t>(next));
+        const std::uint64_t claimed = own ? word + 1 : word - (std::uint64_t{1} << 16);
+        if (slot.claim.compare_exchange_weak(word, claimed, std::memory_order_acq_rel, std::memory_order_acquire)) {
+          slot.invoke(slot.job, static_cast<std::size_t>(own ? next : end - 1));
           ++ran;
           word = slot.claim.load(std::memory_order_acquire);
         }
