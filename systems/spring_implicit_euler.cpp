@@ -29,6 +29,7 @@ constexpr float kStrongCoupling = 0.5f;
 // the coupling and its product with a vector take a few scalars instead of 3x3 products.
 struct SpringLinearisation {
   Vec3 u = Vec3::Zero();
+  double length = 0.0;
   double across = 0.0, along = 0.0;
 };
 
@@ -38,7 +39,7 @@ SpringLinearisation linearise(const DampedSpring& s, const Vec3& l) {
   const double inverse_length = 1.0 / std::sqrt(length_squared);
   const double t = std::max(0.0, 1.0 - s.rest_length * inverse_length);
   const double across = s.stiffness * t;
-  return {l * inverse_length, across, s.stiffness - across};
+  return {l * inverse_length, length_squared * inverse_length, across, s.stiffness - across};
 }
 
 Vec3 at(const ParticleSpan& s, std::size_t i) { return {s.x[i], s.y[i], s.z[i]}; }
@@ -126,7 +127,7 @@ bool SpringImplicitEuler::restore_warm_start(const SpringSet& springs, const flo
   return true;
 }
 
-void SpringImplicitEuler::accumulate_forces(const ParticleModel& model, const ParticleSpan& state, const float* mass,
+void SpringImplicitEuler::accumulate_fields(const ParticleModel& model, const ParticleSpan& state, const float* mass,
                                             double t) {
   const std::size_t n = state.n;
   if (f_[0].capacity() < n) {
@@ -139,9 +140,6 @@ void SpringImplicitEuler::accumulate_forces(const ParticleModel& model, const Pa
                               state.vz + b, mass + b, f[0] + b, f[1] + b, f[2] + b};
     for (const ForceField& force : model.forces) accumulate(force, block, t);
   });
-  const float* const x[3] = {state.x, state.y, state.z};
-  const float* const v[3] = {state.vx, state.vy, state.vz};
-  parallel_blocks(n, kAssemblyGrain, [&](std::size_t b, std::size_t e) { model.springs.accumulate(b, e, x, v, f); });
 }
 
 void SpringImplicitEuler::step(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass,
@@ -179,7 +177,7 @@ void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpa
   for (std::size_t i = 0; i < n && !repin; ++i) repin = (pinned_[i] != 0) != !(inverse_mass[i] > 0.0f);
   if (repin) build_pattern(springs, inverse_mass, n);
 
-  accumulate_forces(model, state, mass, t);
+  accumulate_fields(model, state, mass, t);
   const double drag = velocity_damping(model.forces);  // df/dv = -drag I from the fields
   // BDF2's (x_n - x_{n-1})/3 and (v_n - v_{n-1})/3 of particle i.
   const auto moved = [&](std::size_t i) -> Vec3 {
@@ -219,8 +217,12 @@ void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpa
         if (const std::int32_t block = block_of_incidence_[incidence_start_[i] + k]; block >= 0) {
           system_.blocks[static_cast<std::size_t>(block)] += coupling;
         }
-        // b df/dx w, for w = b (v_a - v_b), plus BDF2's (x_a - x_b) history terms.
-        Vec3 w = b * (vi - velocity_at(state, j));
+        // The spring's force on a, f = -(k_s (l - rest) + k_d (v_a - v_b).u) u (as
+        // spring_force, in double), and b df/dx w, for w = b (v_a - v_b) plus BDF2's
+        // (x_a - x_b) history terms.
+        const Vec3 relative = vi - velocity_at(state, j);
+        rhs -= (b * (s.stiffness * (spring.length - s.rest_length) + s.damping * spring.u.dot(relative))) * spring.u;
+        Vec3 w = b * relative;
         if (bdf2) w += moved_i - moved(j);
         rhs -= b * (spring.across * w + (spring.along * spring.u.dot(w)) * spring.u);
       }

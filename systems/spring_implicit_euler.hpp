@@ -98,7 +98,9 @@ class SpringImplicitEuler {
 
   // Parts of assemble().
   void build_pattern(const SpringSet& springs, const float* inverse_mass, std::size_t n);
-  void accumulate_forces(const ParticleModel& model, const ParticleSpan& state, const float* mass, double t);
+  // The force fields' forces into f_; the springs' are added in double where assemble()
+  // linearises them.
+  void accumulate_fields(const ParticleModel& model, const ParticleSpan& state, const float* mass, double t);
 
   std::vector<std::uint8_t> pinned_;            // the pinning the pattern was built for
   std::vector<std::int32_t> unknown_of_;        // particle -> free index, -1 if pinned
@@ -110,7 +112,7 @@ class SpringImplicitEuler {
   AggregationMultigrid preconditioner_;
   BlockConjugateGradient solver_;
   double mass_norm_ = 0.0;  // sqrt(sum m^2) over the free particles' degrees of freedom
-  AlignedBuffer<float> f_[3];
+  AlignedBuffer<float> f_[3];  // the force fields' forces
   int iterations_ = 0;
   double residual_ = 0.0;
 };
