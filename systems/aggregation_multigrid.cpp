@@ -60,11 +60,11 @@ void AggregationMultigrid::build(const BlockSparseMatrix& fine, std::vector<std:
     level.r.assign(rows, Row::Zero());
     level.w.assign(rows, Row::Zero());
     // The finest level writes its correction to the caller's doubles; only the levels between
-    // it and the coarsest keep a W-cycle's first pass.
+    // it and the coarsest are visited twice in a W-cycle.
     const bool finest = k == 0, coarsest = k + 1 == levels_.size();
     level.z.assign(finest ? 0 : rows, Row::Zero());
-    level.r_first.assign(finest || coarsest ? 0 : rows, Row::Zero());
-    level.z_first.assign(finest || coarsest ? 0 : rows, Row::Zero());
+    level.r_second.assign(finest || coarsest ? 0 : rows, Row::Zero());
+    level.z_second.assign(finest || coarsest ? 0 : rows, Row::Zero());
     if (k + 1 == levels_.size()) {
       level.aggregate_of.clear();
       const auto n = static_cast<Eigen::Index>(3 * rows);
@@ -203,31 +203,34 @@ void AggregationMultigrid::apply(const double* r, double* z, PassTeam& team) {
     Eigen::Map<Eigen::VectorXd>(z, n) = coarsest_factor_.solve(Eigen::Map<const Eigen::VectorXd>(r, n));
     return;
   }
-  cycle(0, team, r, z);
+  cycle(0, team, false, r, z);
 }
 
 // z = A^-1 r on the last level, by its dense factor in double.
-void AggregationMultigrid::solve_coarsest(Level& level) {
-  for (std::size_t i = 0; i < level.r.size(); ++i) {
-    coarsest_solution_.segment<3>(static_cast<Eigen::Index>(3 * i)) = level.r[i].head<3>().cast<double>();
+void AggregationMultigrid::solve_coarsest(const Row* r, Row* z) {
+  const std::size_t rows = levels_.back().matrix.rows();
+  for (std::size_t i = 0; i < rows; ++i) {
+    coarsest_solution_.segment<3>(static_cast<Eigen::Index>(3 * i)) = r[i].head<3>().cast<double>();
   }
   coarsest_factor_.solveInPlace(coarsest_solution_);
-  for (std::size_t i = 0; i < level.z.size(); ++i) {
-    level.z[i] << coarsest_solution_.segment<3>(static_cast<Eigen::Index>(3 * i)).cast<float>(), 0.0f;
+  for (std::size_t i = 0; i < rows; ++i) {
+    z[i] << coarsest_solution_.segment<3>(static_cast<Eigen::Index>(3 * i)).cast<float>(), 0.0f;
   }
 }
 
-// The V-cycle from level k down, for level k's r into its z. On the fine level, r comes from
-// `fine_r` and z goes to `fine_z` (doubles, three a row), converted in the smoothing passes.
-void AggregationMultigrid::cycle(std::size_t k, PassTeam& team, const double* fine_r, double* fine_z) {
+// The cycle from level k down, for level k's r into its z (the second visit's r and z when
+// `second`). On the fine level, r comes from `fine_r` and z goes to `fine_z` (doubles, three
+// a row), converted in the smoothing passes.
+void AggregationMultigrid::cycle(std::size_t k, PassTeam& team, bool second, const double* fine_r, double* fine_z) {
   Level& level = levels_[k];
+  Row* r = (second ? level.r_second : level.r).data();
+  Row* z = (second ? level.z_second : level.z).data();
   if (k + 1 == levels_.size()) {
-    solve_coarsest(level);
+    solve_coarsest(r, z);
     return;
   }
   const FloatBlockMatrix& a = level.matrix;
   Level& next = levels_[k + 1];
-  Row* r = level.r.data();
   Row* w = level.w.data();
   // Pre-smoothing from zero: w = s D^-1 r.
   team.pass(a.rows(), kCycleRows, [&](std::size_t begin, std::size_t end) {
@@ -247,27 +250,27 @@ void AggregationMultigrid::cycle(std::size_t k, PassTeam& team, const double* fi
       next.r[g] = sum;
     }
   });
-  cycle(k + 1, team);
-  if (k + 2 < levels_.size()) {
-    // W-cycle: a second cycle on the next level's residual, z_c += B (r_c - A_c z_c). The
-    // coarse levels are a fifth of the work and less, and their second pass took the W4
-    // cloth from 36 to 25 iterations a step.
+  cycle(k + 1, team, false);
+  // W-cycle: a second visit of the next level for the first's residual, r_c - A_c z_c, whose
+  // solution is added to the first's in the prolongation. The coarse levels are a fifth of
+  // the work and less, and their second visit took the W4 cloth from 36 to 25 iterations a
+  // step.
+  const bool w_cycle = k + 2 < levels_.size();
+  if (w_cycle) {
     const FloatBlockMatrix& c = next.matrix;
-    next.r_first = next.r;
-    next.z_first = next.z;
     team.pass(c.rows(), kCycleRows, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) next.r[i] = next.r_first[i] - c.row_times(i, next.z_first.data());
+      for (std::size_t i = begin; i < end; ++i) next.r_second[i] = next.r[i] - c.row_times(i, next.z.data());
     });
-    cycle(k + 1, team);
-    for (std::size_t i = 0; i < next.z.size(); ++i) next.z[i] += next.z_first[i];
+    cycle(k + 1, team, true);
   }
   // Prolongation, in place (each row reads only its own aggregate): u = w + s P z_c.
-  const Row* coarse = next.z.data();
   team.pass(a.rows(), kCycleRows, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) w[i] += kCoarseScale * coarse[level.aggregate_of[i]];
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint32_t g = level.aggregate_of[i];
+      w[i] += kCoarseScale * (w_cycle ? Row(next.z[g] + next.z_second[g]) : next.z[g]);
+    }
   });
   // Post-smoothing: z = u + s D^-1 (r - A u).
-  Row* z = level.z.data();
   team.pass(a.rows(), kCycleRows, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       const Row zi = w[i] + kSmoothing * FloatBlockMatrix::times(level.inverse_diagonal[i], r[i] - a.row_times(i, w));

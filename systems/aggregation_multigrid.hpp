@@ -71,13 +71,13 @@ class AggregationMultigrid final : public BlockPreconditioner {
     std::vector<std::uint32_t> coarse_block;  // block -> the next level's block it adds to
     std::vector<Row> r, w;                    // this level's right-hand side and scratch
     std::vector<Row> z;                       // its solution (empty on the finest: the caller's)
-    std::vector<Row> r_first, z_first;        // the first cycle's, in a W-cycle (between levels only)
+    std::vector<Row> r_second, z_second;      // the second visit's, in a W-cycle (between levels only)
   };
 
   void coarsen(Level& level, Level& next);
   void galerkin(const Level& level, Level& next);
-  void cycle(std::size_t k, PassTeam& team, const double* fine_r = nullptr, double* fine_z = nullptr);
-  void solve_coarsest(Level& level);
+  void cycle(std::size_t k, PassTeam& team, bool second, const double* fine_r = nullptr, double* fine_z = nullptr);
+  void solve_coarsest(const Row* r, Row* z);
 
   const BlockSparseMatrix* fine_ = nullptr;
   std::vector<Level> levels_;
