@@ -53,6 +53,7 @@ void AggregationMultigrid::build(const BlockSparseMatrix& fine, std::vector<std:
     if (next.matrix.rows() * 5 > levels_.back().matrix.rows() * 4) break;  // no longer coarsening: stop here
     levels_.push_back(std::move(next));
   }
+  partial_.assign((fine.rows() + kCycleRows - 1) / kCycleRows, 0.0);
   for (std::size_t k = 0; k < levels_.size(); ++k) {
     Level& level = levels_[k];
     const std::size_t rows = level.matrix.rows();
@@ -196,14 +197,17 @@ void AggregationMultigrid::update_coarse_levels() {
   coarsest_factor_.compute(coarsest_);
 }
 
-void AggregationMultigrid::apply(const double* r, double* z, PassTeam& team) {
-  if (levels_.empty()) return;
+double AggregationMultigrid::apply(const double* r, double* z, PassTeam& team) {
+  if (levels_.empty()) return 0.0;
+  const auto n = static_cast<Eigen::Index>(3 * levels_[0].matrix.rows());
   if (levels_.size() == 1) {
-    const auto n = static_cast<Eigen::Index>(coarsest_solution_.size());
     Eigen::Map<Eigen::VectorXd>(z, n) = coarsest_factor_.solve(Eigen::Map<const Eigen::VectorXd>(r, n));
-    return;
+    return Eigen::Map<const Eigen::VectorXd>(r, n).dot(Eigen::Map<const Eigen::VectorXd>(z, n));
   }
   cycle(0, team, false, r, z);
+  double rz = 0.0;
+  for (double p : partial_) rz += p;
+  return rz;
 }
 
 // z = A^-1 r on the last level, by its dense factor in double.
@@ -270,16 +274,21 @@ void AggregationMultigrid::cycle(std::size_t k, PassTeam& team, bool second, con
       w[i] += kCoarseScale * (w_cycle ? Row(next.z[g] + next.z_second[g]) : next.z[g]);
     }
   });
-  // Post-smoothing: z = u + s D^-1 (r - A u).
+  // Post-smoothing: z = u + s D^-1 (r - A u), and on the fine level r.z in double.
   team.pass(a.rows(), kCycleRows, [&](std::size_t begin, std::size_t end) {
+    double rz = 0.0;
     for (std::size_t i = begin; i < end; ++i) {
       const Row zi = w[i] + kSmoothing * FloatBlockMatrix::times(level.inverse_diagonal[i], r[i] - a.row_times(i, w));
       if (fine_z) {
-        for (int c = 0; c < 3; ++c) fine_z[3 * i + c] = zi[c];
+        for (int c = 0; c < 3; ++c) {
+          fine_z[3 * i + c] = zi[c];
+          rz += fine_r[3 * i + c] * double(zi[c]);
+        }
       } else {
         z[i] = zi;
       }
     }
+    if (fine_z) partial_[begin / kCycleRows] = rz;
   });
 }
 

@@ -53,7 +53,7 @@ class AggregationMultigrid final : public BlockPreconditioner {
   void update_fine_rows(std::size_t begin, std::size_t end);
   // Refreshes the coarser levels, once every fine row is refreshed.
   void update_coarse_levels();
-  void apply(const double* r, double* z, PassTeam& team) override;
+  double apply(const double* r, double* z, PassTeam& team) override;
 
   [[nodiscard]] std::size_t levels() const noexcept { return levels_.size(); }
 
@@ -84,6 +84,7 @@ class AggregationMultigrid final : public BlockPreconditioner {
   Eigen::MatrixXd coarsest_;
   Eigen::LLT<Eigen::MatrixXd> coarsest_factor_;
   Eigen::VectorXd coarsest_solution_;
+  std::vector<double> partial_;  // r.z of each block of fine rows, from the post-smoothing
 };
 
 }  // namespace plume

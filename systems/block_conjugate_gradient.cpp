@@ -77,8 +77,7 @@ BlockConjugateGradient::Result BlockConjugateGradient::iterate(PassTeam& team, c
                 r_.segment(i, k) = b.segment(i, k) - q_.segment(i, k);
                 return Sums{r_.segment(i, k).squaredNorm(), 0.0};
               }).first;
-  m.apply(r_.data(), z_.data(), team);
-  double rz = dot(r_, z_);
+  double rz = m.apply(r_.data(), z_.data(), team);
   p_ = z_;
   const double threshold = tolerance * b_norm;
   int iteration = 0;
@@ -96,8 +95,7 @@ BlockConjugateGradient::Result BlockConjugateGradient::iterate(PassTeam& team, c
          }).first;
     ++iteration;
     if (std::sqrt(rr) <= threshold) break;
-    m.apply(r_.data(), z_.data(), team);
-    const double rz_next = dot(r_, z_);
+    const double rz_next = m.apply(r_.data(), z_.data(), team);
     const double beta = rz_next / rz;
     rz = rz_next;
     team.pass(static_cast<std::size_t>(n), static_cast<std::size_t>(kDotBlock), [&](std::size_t begin, std::size_t end) {

@@ -173,6 +173,26 @@ TEST(AggregationMultigrid, SolvesAStiffSheetInFewerIterationsThanBlockJacobi) {
       << by_multigrid.iterations << " multigrid, " << by_jacobi.iterations << " block Jacobi iterations";
 }
 
+// Conjugate gradient takes r.z from the preconditioner's last pass instead of a pass of its
+// own: it is the dot product of the vectors apply() reads and writes.
+TEST(AggregationMultigrid, ReturnsTheDotOfItsInputAndOutput) {
+  const BlockSparseMatrix a = sheet_system(40, 1e-3, 3.0);
+  const Eigen::VectorXd b = right_hand_side(static_cast<Eigen::Index>(3 * a.rows()));
+  AggregationMultigrid multigrid;
+  multigrid.build(a);
+  multigrid.update();
+  ASSERT_GE(multigrid.levels(), 3u);
+  Eigen::VectorXd z(b.size());
+  double rz = 0.0;
+  tbb::task_arena(2).execute([&] { PassTeam::run([&](PassTeam& team) { rz = multigrid.apply(b.data(), z.data(), team); }); });
+  EXPECT_GT(rz, 0.0);
+  EXPECT_NEAR(rz, b.dot(z), 1e-12 * b.dot(z));
+  const std::vector<Eigen::Matrix3d> inverse = diagonal_inverses(a);
+  BlockJacobi jacobi(inverse);
+  PassTeam::run([&](PassTeam& team) { rz = jacobi.apply(b.data(), z.data(), team); });
+  EXPECT_NEAR(rz, b.dot(z), 1e-12 * b.dot(z));
+}
+
 TEST(AggregationMultigrid, IsExactOnASystemSmallEnoughToFactorise) {
   const BlockSparseMatrix a = sheet_system(5, 1e-3, 3.0);
   const Eigen::VectorXd b = right_hand_side(static_cast<Eigen::Index>(3 * a.rows()));
@@ -181,7 +201,9 @@ TEST(AggregationMultigrid, IsExactOnASystemSmallEnoughToFactorise) {
   multigrid.update();
   EXPECT_EQ(multigrid.levels(), 1u);
   Eigen::VectorXd x(b.size());
-  PassTeam::run([&](PassTeam& team) { multigrid.apply(b.data(), x.data(), team); });
+  double rz = 0.0;
+  PassTeam::run([&](PassTeam& team) { rz = multigrid.apply(b.data(), x.data(), team); });
+  EXPECT_NEAR(rz, b.dot(x), 1e-12 * std::abs(b.dot(x))) << "apply returns r.z";
   EXPECT_LE((b - dense(a) * x).norm(), 1e-10 * b.norm());
 }
 
