@@ -14,6 +14,8 @@ namespace {
 
 // A free particle's rows gather a dozen or so springs each: 64 particles a task.
 constexpr std::size_t kAssemblyGrain = 64;
+// Springs of a row linearised ahead of their sums (a cloth's row has a dozen).
+constexpr std::size_t kLinearisedChunk = 16;
 // A cap on conjugate-gradient iterations: the stiff cloths of the tests converge in a few
 // hundred; a solve that reaches the cap keeps its best iterate.
 constexpr int kMaxIterations = 1000;
@@ -206,25 +208,37 @@ void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpa
         moved_i = moved(i);
       }
       const auto codes = springs.incidences(i);
-      for (std::size_t k = 0; k < codes.size(); ++k) {
-        const DampedSpring& s = springs.springs()[codes[k] / 2];
-        const std::uint32_t j = (codes[k] & 1u) ? s.a : s.b;
-        const SpringLinearisation spring = linearise(s, xi - at(state, j));
-        // C = b df/dv + b^2 df/dx = -(b^2 across) I - (b k_d + b^2 along) u u^T.
-        const BlockSparseMatrix::Block coupling = BlockSparseMatrix::Block::scaled_outer(
-            -b * b * spring.across, -(b * s.damping + b * b * spring.along), spring.u);
-        diagonal -= coupling;
-        if (const std::int32_t block = block_of_incidence_[incidence_start_[i] + k]; block >= 0) {
-          system_.blocks[static_cast<std::size_t>(block)] += coupling;
+      // The row's springs in chunks: first each one's direction and length (a square root and
+      // a division, independent from spring to spring, so their latencies overlap), then
+      // their sums into the row.
+      SpringLinearisation chunk[kLinearisedChunk];
+      for (std::size_t first = 0; first < codes.size(); first += kLinearisedChunk) {
+        const std::size_t count = std::min(kLinearisedChunk, codes.size() - first);
+        for (std::size_t c = 0; c < count; ++c) {
+          const DampedSpring& s = springs.springs()[codes[first + c] / 2];
+          chunk[c] = linearise(s, xi - at(state, (codes[first + c] & 1u) ? s.a : s.b));
         }
-        // The spring's force on a, f = -(k_s (l - rest) + k_d (v_a - v_b).u) u (as
-        // spring_force, in double), and b df/dx w, for w = b (v_a - v_b) plus BDF2's
-        // (x_a - x_b) history terms.
-        const Vec3 relative = vi - velocity_at(state, j);
-        rhs -= (b * (s.stiffness * (spring.length - s.rest_length) + s.damping * spring.u.dot(relative))) * spring.u;
-        Vec3 w = b * relative;
-        if (bdf2) w += moved_i - moved(j);
-        rhs -= b * (spring.across * w + (spring.along * spring.u.dot(w)) * spring.u);
+        for (std::size_t c = 0; c < count; ++c) {
+          const std::size_t k = first + c;
+          const DampedSpring& s = springs.springs()[codes[k] / 2];
+          const std::uint32_t j = (codes[k] & 1u) ? s.a : s.b;
+          const SpringLinearisation& spring = chunk[c];
+          // C = b df/dv + b^2 df/dx = -(b^2 across) I - (b k_d + b^2 along) u u^T.
+          const BlockSparseMatrix::Block coupling = BlockSparseMatrix::Block::scaled_outer(
+              -b * b * spring.across, -(b * s.damping + b * b * spring.along), spring.u);
+          diagonal -= coupling;
+          if (const std::int32_t block = block_of_incidence_[incidence_start_[i] + k]; block >= 0) {
+            system_.blocks[static_cast<std::size_t>(block)] += coupling;
+          }
+          // The spring's force on a, f = -(k_s (l - rest) + k_d (v_a - v_b).u) u (as
+          // spring_force, in double), and b df/dx w, for w = b (v_a - v_b) plus BDF2's
+          // (x_a - x_b) history terms.
+          const Vec3 relative = vi - velocity_at(state, j);
+          rhs -= (b * (s.stiffness * (spring.length - s.rest_length) + s.damping * spring.u.dot(relative))) * spring.u;
+          Vec3 w = b * relative;
+          if (bdf2) w += moved_i - moved(j);
+          rhs -= b * (spring.across * w + (spring.along * spring.u.dot(w)) * spring.u);
+        }
       }
       system_.blocks[system_.diagonal[f]] += diagonal;
       rhs_.segment<3>(static_cast<Eigen::Index>(3 * f)) = rhs;
