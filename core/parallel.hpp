@@ -2,7 +2,9 @@
 // The one shape of every parallel loop in Plume: a tbb::parallel_for over a blocked range
 // of indices with a grain size chosen (and justified) where the loop is written. Blocks are
 // independent and write disjoint outputs, so results never depend on how TBB splits the
-// range or how many threads run it. Threads come from the caller's tbb::task_arena.
+// range or how many threads run it. Threads come from the caller's tbb::task_arena. A run of
+// many short passes (the implicit spring solve) holds the arena's threads in a PassTeam
+// instead (core/pass_team.hpp), with the same rule for its blocks.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
