@@ -1,12 +1,10 @@
 #pragma once
 // A block system in single precision, for the multigrid preconditioner
 // (aggregation_multigrid.hpp): the same block compressed rows as BlockSparseMatrix, with
-// each vector as four floats a block row (the fourth zero). The spring systems' blocks are
-// symmetric (every coupling is a multiple of I plus one of u u^T, and the levels' blocks are
-// sums of those), so a block keeps its upper triangle: its diagonal and its off-diagonal
-// (a01, a12, a02), four floats each, 32 bytes where a full 3x3 block of doubles takes 72.
-// The cycle is bound by streaming the blocks through the cache, so bytes a block are its
-// cost. A block times a vector is three 4-wide multiplies and adds of lane rotations:
+// each vector as four floats a block row (the fourth zero). A block keeps its upper triangle
+// (systems/symmetric_block.hpp) in four floats a half, 32 bytes where a full 3x3 block of
+// doubles takes 72. A block times a vector is three 4-wide multiplies and adds of lane
+// rotations:
 //   A x = d * x + o * (x1, x2, x0) + (a02, a01, a12) * (x2, x0, x1).
 //
 // A preconditioner only has to approximate A: its rounding changes how many iterations
@@ -22,41 +20,14 @@
 #endif
 
 #include "systems/block_pattern.hpp"
-#include "systems/block_sparse_matrix.hpp"
+#include "systems/symmetric_block.hpp"
 
 namespace plume {
 
 struct FloatBlockMatrix : BlockPattern {
   using Row = Eigen::Vector4f;  // x, y, z of one block row, and a zero
 
-  struct Block {
-    Row diagonal = Row::Zero();  // a00, a11, a22, 0
-    Row off = Row::Zero();       // a01, a12, a02, 0
-
-    // The upper triangle of m.
-    static Block of(const Eigen::Matrix3d& m) noexcept {
-      Block b;
-      b.diagonal << static_cast<float>(m(0, 0)), static_cast<float>(m(1, 1)), static_cast<float>(m(2, 2)), 0.0f;
-      b.off << static_cast<float>(m(0, 1)), static_cast<float>(m(1, 2)), static_cast<float>(m(0, 2)), 0.0f;
-      return b;
-    }
-    static Block of(const BlockSparseMatrix::Block& m) noexcept {
-      Block b;
-      b.diagonal << m.diagonal.cast<float>(), 0.0f;
-      b.off << m.off.cast<float>(), 0.0f;
-      return b;
-    }
-    [[nodiscard]] Eigen::Matrix3d matrix() const noexcept {
-      Eigen::Matrix3d m;
-      m << diagonal[0], off[0], off[2], off[0], diagonal[1], off[1], off[2], off[1], diagonal[2];
-      return m;
-    }
-    Block& operator+=(const Block& b) noexcept {
-      diagonal += b.diagonal;
-      off += b.off;
-      return *this;
-    }
-  };
+  using Block = SymmetricBlock<Row>;
 
   std::vector<Block> blocks;
 

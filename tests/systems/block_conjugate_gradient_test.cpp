@@ -175,6 +175,17 @@ TEST(AggregationMultigrid, SolvesAStiffSheetInFewerIterationsThanBlockJacobi) {
 
 // Conjugate gradient takes r.z from the preconditioner's last pass instead of a pass of its
 // own: it is the dot product of the vectors apply() reads and writes.
+// z = M^-1 b on two threads, checking that apply() returns b.z (which conjugate gradient
+// takes from the preconditioner's last pass instead of a pass of its own).
+Eigen::VectorXd preconditioned(BlockPreconditioner& m, const Eigen::VectorXd& b) {
+  Eigen::VectorXd z(b.size());
+  double bz = 0.0;
+  tbb::task_arena(2).execute([&] { PassTeam::run([&](PassTeam& team) { bz = m.apply(b.data(), z.data(), team); }); });
+  EXPECT_GT(bz, 0.0);
+  EXPECT_NEAR(bz, b.dot(z), 1e-12 * b.dot(z)) << "apply returns r.z";
+  return z;
+}
+
 TEST(AggregationMultigrid, ReturnsTheDotOfItsInputAndOutput) {
   const BlockSparseMatrix a = sheet_system(40, 1e-3, 3.0);
   const Eigen::VectorXd b = right_hand_side(static_cast<Eigen::Index>(3 * a.rows()));
@@ -182,15 +193,10 @@ TEST(AggregationMultigrid, ReturnsTheDotOfItsInputAndOutput) {
   multigrid.build(a);
   multigrid.update();
   ASSERT_GE(multigrid.levels(), 3u);
-  Eigen::VectorXd z(b.size());
-  double rz = 0.0;
-  tbb::task_arena(2).execute([&] { PassTeam::run([&](PassTeam& team) { rz = multigrid.apply(b.data(), z.data(), team); }); });
-  EXPECT_GT(rz, 0.0);
-  EXPECT_NEAR(rz, b.dot(z), 1e-12 * b.dot(z));
+  preconditioned(multigrid, b);
   const std::vector<Eigen::Matrix3d> inverse = diagonal_inverses(a);
   BlockJacobi jacobi(inverse);
-  PassTeam::run([&](PassTeam& team) { rz = jacobi.apply(b.data(), z.data(), team); });
-  EXPECT_NEAR(rz, b.dot(z), 1e-12 * b.dot(z));
+  preconditioned(jacobi, b);
 }
 
 TEST(AggregationMultigrid, IsExactOnASystemSmallEnoughToFactorise) {
@@ -200,10 +206,7 @@ TEST(AggregationMultigrid, IsExactOnASystemSmallEnoughToFactorise) {
   multigrid.build(a);
   multigrid.update();
   EXPECT_EQ(multigrid.levels(), 1u);
-  Eigen::VectorXd x(b.size());
-  double rz = 0.0;
-  PassTeam::run([&](PassTeam& team) { rz = multigrid.apply(b.data(), x.data(), team); });
-  EXPECT_NEAR(rz, b.dot(x), 1e-12 * std::abs(b.dot(x))) << "apply returns r.z";
+  const Eigen::VectorXd x = preconditioned(multigrid, b);
   EXPECT_LE((b - dense(a) * x).norm(), 1e-10 * b.norm());
 }
 
