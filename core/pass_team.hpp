@@ -73,10 +73,10 @@ class PassTeam {
   template <class Fn>
   void pass(std::size_t n, std::size_t block, Fn&& fn) {
     if (n == 0) return;
-    block = std::max(block, n / (kField / 2) + 1);  // the block count must fit its field
     const std::size_t blocks = (n + block - 1) / block;
+    std::size_t first = 0;  // the first block of the part published now
     const auto run_block = [&](std::size_t k) {
-      const std::size_t begin = k * block;
+      const std::size_t begin = (first + k) * block;
       fn(begin, std::min(n, begin + block));
     };
     const Invoke invoke = [](const void* job, std::size_t k) { (*static_cast<decltype(&run_block)>(job))(k); };
@@ -84,21 +84,25 @@ class PassTeam {
       for (std::size_t k = 0; k < blocks; ++k) invoke(&run_block, k);
       return;
     }
-    ++generation_;
-    for (std::size_t s = 0; s < size_; ++s) {
-      slots_[s].job = &run_block;
-      slots_[s].invoke = invoke;
-      slots_[s].claim.store(pack(generation_, blocks * (s + 1) / size_, blocks * s / size_), std::memory_order_release);
+    // A slot's word counts at most kMaxBlocks blocks: a longer pass is published in parts.
+    for (; first < blocks; first += kMaxBlocks) {
+      const std::size_t count = std::min(kMaxBlocks, blocks - first);
+      ++generation_;
+      for (std::size_t s = 0; s < size_; ++s) {
+        slots_[s].job = &run_block;
+        slots_[s].invoke = invoke;
+        slots_[s].claim.store(pack(generation_, count * (s + 1) / size_, count * s / size_), std::memory_order_release);
+      }
+      // Every block is claimed once the leader's work returns: what is left is to wait for
+      // the helpers' reports of the blocks they claimed.
+      const std::size_t mine = work(0, generation_);
+      for (std::uint32_t spins = 0; mine + reported() < count;) pause(spins);
     }
-    // Every block is claimed once the leader's work returns: what is left is to wait for
-    // the helpers' reports of the blocks they claimed.
-    const std::size_t mine = work(0, generation_);
-    for (std::uint32_t spins = 0; mine + reported() < blocks;) pause(spins);
   }
 
  private:
   using Invoke = void (*)(const void*, std::size_t);
-  static constexpr std::uint64_t kField = std::uint64_t{1} << 16;  // blocks in a pass, at most
+  static constexpr std::size_t kMaxBlocks = 0xffff;  // blocks a slot's word can count
 
   struct alignas(64) Slot {
     std::atomic<std::uint64_t> claim{0};  // generation << 32 | end << 16 | next: [next, end) unclaimed

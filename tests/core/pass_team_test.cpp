@@ -19,7 +19,7 @@ TEST(PassTeam, RunsEveryBlockOnceAtAnyThreadCount) {
   for (int threads : {1, 2, 3, 8}) {
     tbb::task_arena(threads).execute([&] {
       PassTeam::run([&](PassTeam& team) {
-        for (std::size_t n : {1u, 7u, 64u, 1000u, 4099u}) {
+        for (std::size_t n : {1u, 7u, 64u, 1000u, 4099u, 140000u}) {
           for (std::size_t block : {1u, 3u, 64u, 5000u}) {
             std::vector<int> visits(n, 0);
             team.pass(n, block, [&](std::size_t begin, std::size_t end) {
