@@ -2,8 +2,8 @@
 // A team of the arena's threads held for a run of many short parallel passes, where a
 // tbb::parallel_for per pass would cost more in forking and joining than the pass's work.
 // The implicit spring step's solve is such a run: a conjugate-gradient iteration makes about
-// twenty passes of 5-100 us over a cloth's rows, and a parallel_for's fork and join costs
-// ~5 us on two cores.
+// thirty passes of 1-30 us over a cloth's rows, and on two cores a parallel_for over 16
+// blocks of 3.4 us of work in all took 5.4-5.8 us, longer than the work alone.
 //
 // As in Box2D v3's solver stages, the helpers spin between passes instead of going back to
 // the scheduler. Each thread has a slot: a pass gives each slot a fixed share of its blocks,
