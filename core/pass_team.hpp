@@ -43,12 +43,14 @@ class PassTeam {
   // The most threads a team holds; an arena with more lends the team this many.
   static constexpr std::size_t kMaxThreads = 16;
 
-  // Runs body(team) on the calling thread, with the arena's other threads (if free) joining
-  // each pass the body makes.
+  // Runs body(team) on the calling thread, with the arena's other threads (if free, and at
+  // most `threads` in all) joining each pass the body makes. A helper is a worker lent to the
+  // team for the whole run, so a run whose passes are too small to split asks for one thread.
   template <class Body>
-  static void run(Body&& body) {
+  static void run(Body&& body, std::size_t threads = kMaxThreads) {
     PassTeam team;
-    team.size_ = std::clamp<std::size_t>(static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()), 1, kMaxThreads);
+    team.size_ = std::clamp<std::size_t>(static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()), 1,
+                                         std::clamp<std::size_t>(threads, 1, kMaxThreads));
     if (team.size_ == 1) {
       body(team);
       return;

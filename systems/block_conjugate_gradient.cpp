@@ -19,11 +19,11 @@ Eigen::Index blocks_of(Eigen::Index n) { return (n + kDotBlock - 1) / kDotBlock;
 
 void BlockConjugateGradient::reserve(Eigen::Index unknowns) {
   for (Eigen::VectorXd* v : {&r_, &z_, &p_, &q_}) v->setZero(unknowns);
-  partial_.assign(static_cast<std::size_t>(blocks_of(unknowns)), Sums{});
+  partial_.assign(static_cast<std::size_t>(blocks_of(unknowns)), 0.0);
 }
 
 template <class Fn>
-BlockConjugateGradient::Sums BlockConjugateGradient::reduce(PassTeam& team, Eigen::Index n, Fn&& fn) {
+double BlockConjugateGradient::reduce(PassTeam& team, Eigen::Index n, Fn&& fn) {
   const auto blocks = static_cast<std::size_t>(blocks_of(n));
   // Each reduction block is its own serial sum, whichever thread runs it.
   team.pass(blocks, 1, [&](std::size_t b, std::size_t e) {
@@ -32,11 +32,8 @@ BlockConjugateGradient::Sums BlockConjugateGradient::reduce(PassTeam& team, Eige
       partial_[k] = fn(begin, std::min(n, begin + kDotBlock));
     }
   });
-  Sums total;
-  for (std::size_t k = 0; k < blocks; ++k) {
-    total.first += partial_[k].first;
-    total.second += partial_[k].second;
-  }
+  double total = 0.0;
+  for (std::size_t k = 0; k < blocks; ++k) total += partial_[k];
   return total;
 }
 
@@ -45,7 +42,9 @@ BlockConjugateGradient::Result BlockConjugateGradient::solve(const BlockSparseMa
                                                              double tolerance, int max_iterations) {
   if (r_.size() != b.size()) reserve(b.size());
   Result result;
-  PassTeam::run([&](PassTeam& team) { result = iterate(team, a, m, b, x, tolerance, max_iterations); });
+  // A system of one reduction block (up to 256 particles) is solved on the calling thread.
+  PassTeam::run([&](PassTeam& team) { result = iterate(team, a, m, b, x, tolerance, max_iterations); },
+                blocks_of(b.size()) > 1 ? PassTeam::kMaxThreads : 1);
   return result;
 }
 
@@ -56,8 +55,8 @@ BlockConjugateGradient::Result BlockConjugateGradient::iterate(PassTeam& team, c
   const auto reduce = [&](auto&& fn) { return this->reduce(team, n, fn); };
   const auto dot = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
     return reduce([&](Eigen::Index begin, Eigen::Index end) {
-             return Sums{u.segment(begin, end - begin).dot(v.segment(begin, end - begin)), 0.0};
-           }).first;
+             return u.segment(begin, end - begin).dot(v.segment(begin, end - begin));
+           });
   };
   // Rows [begin, end) of q = A v, in whole blocks (kDotBlock is a multiple of 3).
   const auto product = [&](Eigen::Index begin, Eigen::Index end, const Eigen::VectorXd& v) {
@@ -75,8 +74,8 @@ BlockConjugateGradient::Result BlockConjugateGradient::iterate(PassTeam& team, c
                 product(begin, end, x);
                 const auto i = begin, k = end - begin;
                 r_.segment(i, k) = b.segment(i, k) - q_.segment(i, k);
-                return Sums{r_.segment(i, k).squaredNorm(), 0.0};
-              }).first;
+                return r_.segment(i, k).squaredNorm();
+              });
   double rz = m.apply(r_.data(), z_.data(), team);
   p_ = z_;
   const double threshold = tolerance * b_norm;
@@ -84,15 +83,15 @@ BlockConjugateGradient::Result BlockConjugateGradient::iterate(PassTeam& team, c
   while (iteration < max_iterations && std::sqrt(rr) > threshold) {
     const double pq = reduce([&](Eigen::Index begin, Eigen::Index end) {
                         product(begin, end, p_);
-                        return Sums{p_.segment(begin, end - begin).dot(q_.segment(begin, end - begin)), 0.0};
-                      }).first;
+                        return p_.segment(begin, end - begin).dot(q_.segment(begin, end - begin));
+                      });
     const double alpha = rz / pq;
     rr = reduce([&, alpha](Eigen::Index begin, Eigen::Index end) {
            const auto i = begin, k = end - begin;
            x.segment(i, k) += alpha * p_.segment(i, k);
            r_.segment(i, k) -= alpha * q_.segment(i, k);
-           return Sums{r_.segment(i, k).squaredNorm(), 0.0};
-         }).first;
+           return r_.segment(i, k).squaredNorm();
+         });
     ++iteration;
     if (std::sqrt(rr) <= threshold) break;
     const double rz_next = m.apply(r_.data(), z_.data(), team);

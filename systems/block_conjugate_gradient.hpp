@@ -11,9 +11,9 @@
 // preconditioner buys fewer iterations, never a looser answer. Every vector loop is a
 // parallel loop over rows; dot products are summed per fixed block of kDotBlock rows and
 // the partial sums added serially in block order, so the iterates are bit-identical at any
-// thread count. A solve holds the arena's threads in one team for all its passes
-// (core/pass_team.hpp), and the preconditioner's passes run in it too. The work vectors are sized once (reserve) and reused: a solve allocates
-// nothing.
+// thread count. A solve of more than one block holds the arena's threads in one team for
+// all its passes (core/pass_team.hpp), and the preconditioner's passes run in it too. The
+// work vectors are sized once (reserve) and reused: a solve allocates nothing.
 #include <Eigen/Core>
 #include <vector>
 
@@ -38,18 +38,15 @@ class BlockConjugateGradient {
                double tolerance, int max_iterations);
 
  private:
-  struct Sums {
-    double first = 0.0, second = 0.0;
-  };
-  // fn(begin, end) -> Sums over rows [begin, end), run per fixed block of rows in the team's
-  // pass; the blocks' sums are added in block order.
+  // fn(begin, end) -> a sum over rows [begin, end), run per fixed block of rows in the
+  // team's pass; the blocks' sums are added in block order.
   template <class Fn>
-  Sums reduce(PassTeam& team, Eigen::Index n, Fn&& fn);
+  double reduce(PassTeam& team, Eigen::Index n, Fn&& fn);
   Result iterate(PassTeam& team, const BlockSparseMatrix& a, BlockPreconditioner& m, const Eigen::VectorXd& b,
                  Eigen::VectorXd& x, double tolerance, int max_iterations);
 
   Eigen::VectorXd r_, z_, p_, q_;
-  std::vector<Sums> partial_;
+  std::vector<double> partial_;
 };
 
 }  // namespace plume
