@@ -14,8 +14,8 @@
 // start (one thread, or all of them busy elsewhere) finishes alone.
 //
 // A pass is split into fixed blocks of `block` items, whoever runs them: each block writes its
-// own outputs (a reduction writes one partial sum per block, added in block order after the
-// pass), so results do not depend on the thread count. The functions a pass runs must not
+// own outputs (a reduction, sum(), writes one partial sum per block and adds them in block
+// order after the pass), so results do not depend on the thread count. The functions a pass runs must not
 // throw, and a body must run its parallel work as passes: a tbb::parallel_for inside it would
 // find the helpers spinning and run on the leader alone.
 //
@@ -34,6 +34,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <thread>
 
 namespace plume {
@@ -68,6 +69,16 @@ class PassTeam {
       throw;
     }
     stop();
+  }
+
+  // Runs fn(begin, end) -> double as pass() does, keeps each block's value in partial (one
+  // a block), and returns their sum added in block order: the same bits at any thread count.
+  template <class Fn>
+  double sum(std::size_t n, std::size_t block, std::span<double> partial, Fn&& fn) {
+    pass(n, block, [&](std::size_t begin, std::size_t end) { partial[begin / block] = fn(begin, end); });
+    double total = 0.0;
+    for (std::size_t k = 0; k * block < n; ++k) total += partial[k];
+    return total;
   }
 
   // Runs fn(begin, end) over [0, n) in blocks of `block` items and returns when every block
@@ -108,7 +119,9 @@ class PassTeam {
 
   struct alignas(64) Slot {
     std::atomic<std::uint64_t> claim{0};  // generation << 32 | end << 16 | next: [next, end) unclaimed
-    const void* job = nullptr;            // the pass, for the thread that claims a block here
+    // The pass, for the thread that claims a block here: the same in every slot, kept in the
+    // claim's cache line so that a claim brings the pass with it.
+    const void* job = nullptr;
     Invoke invoke = nullptr;
   };
   struct alignas(64) Report {

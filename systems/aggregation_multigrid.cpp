@@ -204,10 +204,7 @@ double AggregationMultigrid::apply(const double* r, double* z, PassTeam& team) {
     Eigen::Map<Eigen::VectorXd>(z, n) = coarsest_factor_.solve(Eigen::Map<const Eigen::VectorXd>(r, n));
     return Eigen::Map<const Eigen::VectorXd>(r, n).dot(Eigen::Map<const Eigen::VectorXd>(z, n));
   }
-  cycle(0, team, false, r, z);
-  double rz = 0.0;
-  for (double p : partial_) rz += p;
-  return rz;
+  return cycle(0, team, false, r, z);
 }
 
 // z = A^-1 r on the last level, by its dense factor in double.
@@ -224,14 +221,14 @@ void AggregationMultigrid::solve_coarsest(const Row* r, Row* z) {
 
 // The cycle from level k down, for level k's r into its z (the second visit's r and z when
 // `second`). On the fine level, r comes from `fine_r` and z goes to `fine_z` (doubles, three
-// a row), converted in the smoothing passes.
-void AggregationMultigrid::cycle(std::size_t k, PassTeam& team, bool second, const double* fine_r, double* fine_z) {
+// a row), converted in the smoothing passes, and the cycle returns r.z (0 below it).
+double AggregationMultigrid::cycle(std::size_t k, PassTeam& team, bool second, const double* fine_r, double* fine_z) {
   Level& level = levels_[k];
   Row* r = (second ? level.r_second : level.r).data();
   Row* z = (second ? level.z_second : level.z).data();
   if (k + 1 == levels_.size()) {
     solve_coarsest(r, z);
-    return;
+    return 0.0;
   }
   const FloatBlockMatrix& a = level.matrix;
   Level& next = levels_[k + 1];
@@ -275,7 +272,7 @@ void AggregationMultigrid::cycle(std::size_t k, PassTeam& team, bool second, con
     }
   });
   // Post-smoothing: z = u + s D^-1 (r - A u), and on the fine level r.z in double.
-  team.pass(a.rows(), kCycleRows, [&](std::size_t begin, std::size_t end) {
+  const auto post_smooth = [&](std::size_t begin, std::size_t end) {
     double rz = 0.0;
     for (std::size_t i = begin; i < end; ++i) {
       const Row zi = w[i] + kSmoothing * FloatBlockMatrix::times(level.inverse_diagonal[i], r[i] - a.row_times(i, w));
@@ -288,8 +285,11 @@ void AggregationMultigrid::cycle(std::size_t k, PassTeam& team, bool second, con
         z[i] = zi;
       }
     }
-    if (fine_z) partial_[begin / kCycleRows] = rz;
-  });
+    return rz;
+  };
+  if (fine_z) return team.sum(a.rows(), kCycleRows, partial_, post_smooth);
+  team.pass(a.rows(), kCycleRows, post_smooth);
+  return 0.0;
 }
 
 }  // namespace plume

@@ -76,7 +76,7 @@ class AggregationMultigrid final : public BlockPreconditioner {
 
   void coarsen(Level& level, Level& next);
   void galerkin(const Level& level, Level& next);
-  void cycle(std::size_t k, PassTeam& team, bool second, const double* fine_r = nullptr, double* fine_z = nullptr);
+  double cycle(std::size_t k, PassTeam& team, bool second, const double* fine_r = nullptr, double* fine_z = nullptr);
   void solve_coarsest(const Row* r, Row* z);
 
   const BlockSparseMatrix* fine_ = nullptr;

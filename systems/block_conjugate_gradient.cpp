@@ -22,21 +22,6 @@ void BlockConjugateGradient::reserve(Eigen::Index unknowns) {
   partial_.assign(static_cast<std::size_t>(blocks_of(unknowns)), 0.0);
 }
 
-template <class Fn>
-double BlockConjugateGradient::reduce(PassTeam& team, Eigen::Index n, Fn&& fn) {
-  const auto blocks = static_cast<std::size_t>(blocks_of(n));
-  // Each reduction block is its own serial sum, whichever thread runs it.
-  team.pass(blocks, 1, [&](std::size_t b, std::size_t e) {
-    for (std::size_t k = b; k < e; ++k) {
-      const auto begin = static_cast<Eigen::Index>(k) * kDotBlock;
-      partial_[k] = fn(begin, std::min(n, begin + kDotBlock));
-    }
-  });
-  double total = 0.0;
-  for (std::size_t k = 0; k < blocks; ++k) total += partial_[k];
-  return total;
-}
-
 BlockConjugateGradient::Result BlockConjugateGradient::solve(const BlockSparseMatrix& a, BlockPreconditioner& m,
                                                              const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                                              double tolerance, int max_iterations) {
@@ -52,7 +37,13 @@ BlockConjugateGradient::Result BlockConjugateGradient::iterate(PassTeam& team, c
                                                                BlockPreconditioner& m, const Eigen::VectorXd& b,
                                                                Eigen::VectorXd& x, double tolerance, int max_iterations) {
   const Eigen::Index n = b.size();
-  const auto reduce = [&](auto&& fn) { return this->reduce(team, n, fn); };
+  // fn(begin, end) -> a sum over rows [begin, end), per fixed block of kDotBlock rows.
+  const auto reduce = [&](auto&& fn) {
+    return team.sum(static_cast<std::size_t>(n), static_cast<std::size_t>(kDotBlock), partial_,
+                    [&](std::size_t begin, std::size_t end) {
+                      return fn(static_cast<Eigen::Index>(begin), static_cast<Eigen::Index>(end));
+                    });
+  };
   const auto dot = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
     return reduce([&](Eigen::Index begin, Eigen::Index end) {
              return u.segment(begin, end - begin).dot(v.segment(begin, end - begin));

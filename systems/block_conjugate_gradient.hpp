@@ -38,15 +38,11 @@ class BlockConjugateGradient {
                double tolerance, int max_iterations);
 
  private:
-  // fn(begin, end) -> a sum over rows [begin, end), run per fixed block of rows in the
-  // team's pass; the blocks' sums are added in block order.
-  template <class Fn>
-  double reduce(PassTeam& team, Eigen::Index n, Fn&& fn);
   Result iterate(PassTeam& team, const BlockSparseMatrix& a, BlockPreconditioner& m, const Eigen::VectorXd& b,
                  Eigen::VectorXd& x, double tolerance, int max_iterations);
 
   Eigen::VectorXd r_, z_, p_, q_;
-  std::vector<double> partial_;
+  std::vector<double> partial_;  // a reduction's sum over each block of rows
 };
 
 }  // namespace plume

@@ -30,7 +30,7 @@ class BlockJacobi final : public BlockPreconditioner {
       : inverse_(inverse), partial_((inverse.size() + kRowBlock - 1) / kRowBlock) {}
 
   double apply(const double* r, double* z, PassTeam& team) override {
-    team.pass(inverse_.size(), kRowBlock, [&](std::size_t begin, std::size_t end) {
+    return team.sum(inverse_.size(), kRowBlock, partial_, [&](std::size_t begin, std::size_t end) {
       double rz = 0.0;
       for (std::size_t i = begin; i < end; ++i) {
         const Eigen::Map<const Eigen::Vector3d> ri(r + 3 * i);
@@ -38,11 +38,8 @@ class BlockJacobi final : public BlockPreconditioner {
         Eigen::Map<Eigen::Vector3d>(z + 3 * i) = zi;
         rz += ri.dot(zi);
       }
-      partial_[begin / kRowBlock] = rz;
+      return rz;
     });
-    double rz = 0.0;
-    for (double p : partial_) rz += p;
-    return rz;
   }
 
  private:
