@@ -12,6 +12,7 @@
 // particle's position.
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 
 #include "core/column_algebra.hpp"
 #include "core/column_state.hpp"
@@ -47,12 +48,13 @@ class ParticleOde {
   using Algebra = ColumnAlgebra<float, Executor>;
   static constexpr bool second_order = true;
 
+  // `step` is the system's step number, for fields evaluated every few steps.
   ParticleOde(const ParticleModel& model, const ParticleSpan& particles, const float* inverse_mass,
-              const ForceScratch& scratch, double t)
+              const ForceScratch& scratch, double t, std::uint64_t step)
       : model_(model), current_(particles),
         live_(State::view({particles.x, particles.y, particles.z, particles.vx, particles.vy, particles.vz},
                           particles.n)),
-        inverse_mass_(inverse_mass), scratch_(scratch), t_(t) {}
+        inverse_mass_(inverse_mass), scratch_(scratch), t_(t), step_(step) {}
 
   [[nodiscard]] std::size_t dimension() const { return current_.n * State::kColumns; }
   [[nodiscard]] double time() const { return t_; }
@@ -92,7 +94,7 @@ class ParticleOde {
                             current_.vx + b, current_.vy + b, current_.vz + b,
                             scratch_.mass + b, f[0] + b, f[1] + b, f[2] + b,
                             scratch_.age ? scratch_.age + b : nullptr};
-        for (const ForceField& force : model_.forces) accumulate(force, block, t_);
+        for (const ForceField& force : model_.forces) accumulate(force, block, t_, step_);
       });
       if (!model_.springs.empty()) {
         const float* const x[3] = {current_.x, current_.y, current_.z};
@@ -130,6 +132,7 @@ class ParticleOde {
   const float* inverse_mass_;
   ForceScratch scratch_;
   double t_;
+  std::uint64_t step_;
 };
 
 }  // namespace plume

@@ -303,9 +303,10 @@ void ParticleSystem::integrate(Integrator method, double h, const Run& run, Scra
     // its own phases (assemble, solve, apply), all of them solver arithmetic.
     if (!implicit_) implicit_ = std::make_unique<SpringImplicitEuler>();
     if (method == Integrator::bdf2) {
-      implicit_->step_bdf2(model_, run.particles, run.inverse_mass, s.mass.data(), time_, h, spring_history_, seconds);
+      implicit_->step_bdf2(model_, run.particles, run.inverse_mass, s.mass.data(), time_, steps_, h, spring_history_,
+                           seconds);
     } else {
-      implicit_->step(model_, run.particles, run.inverse_mass, s.mass.data(), time_, h, seconds);
+      implicit_->step(model_, run.particles, run.inverse_mass, s.mass.data(), time_, steps_, h, seconds);
     }
     return;
   }
@@ -315,7 +316,7 @@ void ParticleSystem::integrate(Integrator method, double h, const Run& run, Scra
                                          {s.fx.data(), s.fy.data(), s.fz.data()},
                                          run.age,
                                          sink(s.timings.forces)},
-                            time_);
+                            time_, steps_);
   timed(seconds, [&] {
     // The Euler methods and RK4 skip writing dx/dt: their updates read it where the gather
     // makes it.

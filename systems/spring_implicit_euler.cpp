@@ -130,7 +130,7 @@ bool SpringImplicitEuler::restore_warm_start(const SpringSet& springs, const flo
 }
 
 void SpringImplicitEuler::accumulate_fields(const ParticleModel& model, const ParticleSpan& state, const float* mass,
-                                            double t) {
+                                            double t, std::uint64_t step) {
   const std::size_t n = state.n;
   if (f_[0].capacity() < n) {
     for (auto& c : f_) c.reset(n);
@@ -140,21 +140,22 @@ void SpringImplicitEuler::accumulate_fields(const ParticleModel& model, const Pa
     for (float* c : f) std::fill(c + b, c + e, 0.0f);
     const ParticleBlock block{e - b, state.x + b, state.y + b, state.z + b, state.vx + b, state.vy + b,
                               state.vz + b, mass + b, f[0] + b, f[1] + b, f[2] + b};
-    for (const ForceField& force : model.forces) accumulate(force, block, t);
+    for (const ForceField& force : model.forces) accumulate(force, block, t, step);
   });
 }
 
 void SpringImplicitEuler::step(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass,
-                               const float* mass, double t, double h, double* seconds) {
-  timed(seconds, [&] { assemble(model, state, inverse_mass, mass, t, h, nullptr); });
+                               const float* mass, double t, std::uint64_t step, double h, double* seconds) {
+  timed(seconds, [&] { assemble(model, state, inverse_mass, mass, t, step, h, nullptr); });
   timed(seconds, [&] { solve(); });
   timed(seconds, [&] { apply(state, h, false, nullptr); });
 }
 
 void SpringImplicitEuler::step_bdf2(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass,
-                                    const float* mass, double t, double h, SpringHistory& history, double* seconds) {
+                                    const float* mass, double t, std::uint64_t step, double h, SpringHistory& history,
+                                    double* seconds) {
   const bool bdf2 = history.holds(state.n, h);
-  timed(seconds, [&] { assemble(model, state, inverse_mass, mass, t, h, bdf2 ? &history : nullptr); });
+  timed(seconds, [&] { assemble(model, state, inverse_mass, mass, t, step, h, bdf2 ? &history : nullptr); });
   timed(seconds, [&] { solve(); });
   timed(seconds, [&] {
     history.resize(state.n);
@@ -172,14 +173,15 @@ void SpringImplicitEuler::step_bdf2(const ParticleModel& model, const ParticleSp
 // h^2 df_a/dx_a (v_a - v_b) to the right-hand side. Each task refreshes the multigrid's
 // finest level from the rows it has just written, while they are in its cache.
 void SpringImplicitEuler::assemble(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass,
-                                   const float* mass, double t, double h, const SpringHistory* bdf2) {
+                                   const float* mass, double t, std::uint64_t step, double h,
+                                   const SpringHistory* bdf2) {
   const std::size_t n = state.n;
   const SpringSet& springs = model.springs;
   bool repin = pinned_.size() != n;
   for (std::size_t i = 0; i < n && !repin; ++i) repin = (pinned_[i] != 0) != !(inverse_mass[i] > 0.0f);
   if (repin) build_pattern(springs, inverse_mass, n);
 
-  accumulate_fields(model, state, mass, t);
+  accumulate_fields(model, state, mass, t, step);
   const double drag = velocity_damping(model.forces);  // df/dv = -drag I from the fields
   // BDF2's (x_n - x_{n-1})/3 and (v_n - v_{n-1})/3 of particle i.
   const auto moved = [&](std::size_t i) -> Vec3 {

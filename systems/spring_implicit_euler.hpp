@@ -68,12 +68,13 @@ class SpringImplicitEuler {
   // Advances `state` (positions and velocities of every particle the springs index) by h.
   // `mass` holds 1/inverse_mass, 0 where pinned. With `seconds` given, each phase adds the
   // seconds it took to *seconds (systems/phase_timer.hpp); without, no clock is read.
+  // `step` is the system's step number, for fields evaluated every few steps.
   void step(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass, const float* mass,
-            double t, double h, double* seconds = nullptr);
+            double t, std::uint64_t step, double h, double* seconds = nullptr);
   // Advances `state` by h with BDF2 (implicit Euler while `history` does not hold), and
   // leaves in `history` the state it started from.
   void step_bdf2(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass, const float* mass,
-                 double t, double h, SpringHistory& history, double* seconds = nullptr);
+                 double t, std::uint64_t step, double h, SpringHistory& history, double* seconds = nullptr);
 
   // Conjugate-gradient iterations and relative residual of the last step's solve.
   [[nodiscard]] int last_iterations() const noexcept { return iterations_; }
@@ -92,7 +93,7 @@ class SpringImplicitEuler {
   // The phases of step() and step_bdf2(), in order; `bdf2` is the history a BDF2 step
   // reads, null for an implicit Euler step, and apply() records the step in `record`.
   void assemble(const ParticleModel& model, const ParticleSpan& state, const float* inverse_mass, const float* mass,
-                double t, double h, const SpringHistory* bdf2);
+                double t, std::uint64_t step, double h, const SpringHistory* bdf2);
   void solve();
   void apply(const ParticleSpan& state, double h, bool bdf2, SpringHistory* record) const;
 
@@ -100,7 +101,8 @@ class SpringImplicitEuler {
   void build_pattern(const SpringSet& springs, const float* inverse_mass, std::size_t n);
   // The force fields' forces into f_; the springs' are added in double where assemble()
   // linearises them.
-  void accumulate_fields(const ParticleModel& model, const ParticleSpan& state, const float* mass, double t);
+  void accumulate_fields(const ParticleModel& model, const ParticleSpan& state, const float* mass, double t,
+                         std::uint64_t step);
 
   std::vector<std::uint8_t> pinned_;            // the pinning the pattern was built for
   std::vector<std::int32_t> unknown_of_;        // particle -> free index, -1 if pinned

@@ -15,6 +15,15 @@
 // turbulence), L sets the size of the eddies and A their strength. Under a drag k (Drag,
 // Wind) a particle of mass m settles to swirl at m a / k on top of the air's velocity, so
 // A = k u / m gives eddies of speed about u.
+//
+// Evaluated every K steps (`every`), the field acts as a kick: on steps whose number is a
+// multiple of K it applies K times its force, on the others none, so over K steps a particle
+// receives the impulse K h m a(x, t) that K steps of h m a would give, to first order in
+// K h (the multiple time stepping of Tuckerman, Berne and Martyna 1992, "Reversible
+// multiple time scale molecular dynamics"). Its error is that of sampling a once in K h:
+// a moves by |grad a| |v| K h over the interval, small where eddies are large and slow
+// against the step, as the eddies of snow and smoke are against a 60 Hz frame; the cost of
+// the field falls K-fold.
 #include <algorithm>
 #include <cstdint>
 
@@ -103,6 +112,7 @@ struct CurlNoise {
   float scale = 1.0f;             // L, m: the eddies' size
   Vec3f drift{0.0f, 0.0f, 0.0f};  // d, m/s: how fast the pattern travels
   std::uint32_t seed = 1;
+  std::uint32_t every = 1;        // K: steps between evaluations, each a kick of K steps' force
 
   // Lattice coordinates are kept within +-2^30 so that float-to-int stays defined.
   static constexpr float kLatticeLimit = 0x1.0p30f;
@@ -116,10 +126,12 @@ struct CurlNoise {
     return Vec3f(amplitude * c.x, amplitude * c.y, amplitude * c.z);
   }
 
-  void accumulate(ParticleBlock b, double t) const {
+  // Step number `step` of the system: a kick of K steps' force when K divides it, else nothing.
+  void accumulate(ParticleBlock b, double t, std::uint64_t step) const {
+    if (step % every != 0) return;
     // Locals: the stores below could alias members, never locals.
     const Vec3f o = offset(t);
-    const float inv = 1.0f / scale, a = amplitude;
+    const float inv = 1.0f / scale, a = amplitude * static_cast<float>(every);
     const float ox = o.x(), oy = o.y(), oz = o.z();
     const std::uint32_t s = seed;
     for (std::size_t i = 0; i < b.n; ++i) {

@@ -4,6 +4,8 @@
 // Dispatch happens once per block, never per particle: the inner loops are the kernels'.
 // Kernels take the block by value: pointers held in a local copy cannot be changed by the
 // kernel's own stores, so together with restrict the loops vectorise.
+// A field evaluated every few steps (CurlNoise::every) is told the system's step number too.
+#include <cstdint>
 #include <variant>
 
 #include "core/forces/attractor.hpp"
@@ -18,8 +20,17 @@ namespace plume {
 
 using ForceField = std::variant<Gravity, Drag, Wind, Vortex, Attractor, Buoyancy, CurlNoise>;
 
-inline void accumulate(const ForceField& force, const ParticleBlock& block, double t) {
-  std::visit([&](const auto& f) { f.accumulate(block, t); }, force);
+// Field `force`'s forces on `block` at time t, in the system's step number `step`.
+inline void accumulate(const ForceField& force, const ParticleBlock& block, double t, std::uint64_t step) {
+  std::visit(
+      [&](const auto& f) {
+        if constexpr (requires { f.accumulate(block, t, step); }) {
+          f.accumulate(block, t, step);
+        } else {
+          f.accumulate(block, t);
+        }
+      },
+      force);
 }
 
 }  // namespace plume

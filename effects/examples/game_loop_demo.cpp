@@ -9,10 +9,13 @@ namespace plume {
 namespace {
 
 // Snow: 10,500 flakes a second living 14-16 s, ~157,000 alive; the campfire: 20,000 flames
-// a second living 0.4-0.9 s, ~13,000 alive.
+// a second living 0.4-0.9 s, ~13,000 alive. The snow's and the smoke's turbulence, eddies of
+// 2 m and 1.5 m that flakes and smoke cross at about 1 m/s, is evaluated once a frame, every
+// 4 steps, as a game would (core/forces/curl_noise.hpp: a kick of four steps' force).
 const char* const kScene = R"({"fps": 60, "substeps": 4, "integrator": "symplectic_euler", "seed": 5,
   "effects": [
-    {"type": "snow", "name": "snowfall", "position": [0, 12, 0], "rate": 10500, "max_particles": 180000},
+    {"type": "snow", "name": "snowfall", "position": [0, 12, 0], "rate": 10500, "max_particles": 180000,
+     "turbulence_every": 4},
     {"type": "fire", "name": "campfire", "rate": 20000, "max_particles": 25000}]})";
 
 constexpr float kOrbit = 8.0f;          // m: the smoking object's circle about the fire
@@ -22,7 +25,7 @@ constexpr std::size_t kShowEvery = 30;  // frames between fireworks launches
 // A plume of ~15,000 particles: 3000 a second living 4-6 s.
 EffectDescription smoke_plume() {
   EffectDescription smoke = describe_effect("smoke", "plume");
-  smoke.set("rate", 3000).set("max_particles", 20000);
+  smoke.set("rate", 3000).set("max_particles", 20000).set("turbulence_every", 4);
   return smoke;
 }
 

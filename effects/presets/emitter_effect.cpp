@@ -45,6 +45,8 @@ constexpr std::array kParameters = {
     parameter<&P::cooling_time, &JsonNode::positive_real>("cooling_time", "seconds for the lift to halve"),
     parameter<&P::turbulence, &JsonNode::non_negative_real>("turbulence", "curl-noise eddy speed, m/s (carried by drag)"),
     parameter<&P::turbulence_scale, &JsonNode::positive_real>("turbulence_scale", "eddy size, m"),
+    parameter<&P::turbulence_every, field_every>(
+        "turbulence_every", "steps between evaluations of the turbulence, each a kick of that many steps' force"),
     parameter<&P::ground, optional_height>("ground", "height of a ground plane y = h, or null for none"),
     parameter<&P::ground_restitution, &JsonNode::unit_interval_real>("ground_restitution", "bounce off the ground, 0 to 1"),
     parameter<&P::ground_friction, &JsonNode::non_negative_real>("ground_friction", "Coulomb friction on the ground"),
@@ -78,7 +80,8 @@ LayerBlueprint emitter_effect_layer(std::string_view preset, const EmitterEffect
   if (p.drag > 0.0f) own.push_back(Wind{p.wind, p.drag, p.gust_amplitude, p.gust_frequency});
   if (p.lift != 0.0f) own.push_back(Buoyancy{{0.0f, 1.0f, 0.0f}, p.lift, p.cooling_time});
   if (p.turbulence > 0.0f && p.drag > 0.0f) {
-    own.push_back(CurlNoise{p.drag * p.turbulence / p.mass, p.turbulence_scale, p.wind, context.noise_seed});
+    own.push_back(CurlNoise{p.drag * p.turbulence / p.mass, p.turbulence_scale, p.wind, context.noise_seed,
+                            p.turbulence_every});
   }
   ParticleModel model;
   model.forces = preset_forces(context.shared_forces, own);

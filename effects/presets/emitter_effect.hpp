@@ -64,6 +64,7 @@ struct EmitterEffectParameters {
   float cooling_time = 1.0f;
   float turbulence = 0.0f;
   float turbulence_scale = 1.0f;
+  std::uint32_t turbulence_every = 1;  // steps between evaluations of the curl noise, each a kick
   std::optional<float> ground;
   float ground_restitution = 0.0f;
   float ground_friction = 0.0f;

@@ -211,6 +211,12 @@ std::optional<float> optional_height(const JsonNode& node) {
   return node.real();
 }
 
+std::uint32_t field_every(const JsonNode& node) {
+  const std::uint64_t n = node.positive_integer();
+  if (n > 1000) node.fail("expected 1 (every step) to 1000 steps between evaluations, got " + node.describe());
+  return static_cast<std::uint32_t>(n);
+}
+
 SpringParameters spring_parameters(const JsonNode& node) {
   const JsonObject o = node.object({"ks", "kd"});
   return {o.at("ks").non_negative_real(), o.at("kd").non_negative_real()};

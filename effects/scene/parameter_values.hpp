@@ -50,6 +50,8 @@ SpriteShape sprite_shape(const JsonNode& node);
 float spread_degrees(const JsonNode& node);  // in [0, 180]
 float particle_mass(const JsonNode& node);   // in [1e-30, 1e30], so 1/m and m g stay in range
 std::optional<float> optional_height(const JsonNode& node);  // null for none
+// Steps between a field's evaluations, 1 (every step) to 1000 (core/forces/curl_noise.hpp).
+std::uint32_t field_every(const JsonNode& node);
 // A pool cap: a positive count that fits one effect and this machine's memory.
 std::uint64_t particle_budget(const JsonNode& node);
 SpringParameters spring_parameters(const JsonNode& node);

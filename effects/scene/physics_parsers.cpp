@@ -3,6 +3,7 @@
 #include <array>
 
 #include "effects/scene/named_choice.hpp"
+#include "effects/scene/parameter_values.hpp"
 
 namespace plume {
 namespace {
@@ -70,13 +71,14 @@ std::uint32_t noise_seed(const JsonNode& node) {
 }
 
 ForceField parse_curl_noise(const JsonObject& o) {
-  o.allow_only({"type", "amplitude", "scale", "drift", "seed"});
+  o.allow_only({"type", "amplitude", "scale", "drift", "seed", "every"});
   CurlNoise f;
   f.amplitude = o.get("amplitude", f.amplitude, &JsonNode::non_negative_real);
   // The noise is sampled at x / scale.
   f.scale = o.get("scale", f.scale, &JsonNode::positive_real);
   f.drift = o.get("drift", f.drift, &JsonNode::vec3);
   f.seed = o.get("seed", f.seed, noise_seed);
+  f.every = o.get("every", f.every, field_every);
   return f;
 }
 

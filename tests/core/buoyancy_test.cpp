@@ -11,7 +11,7 @@ namespace {
 Vec3f lift_on(const Buoyancy& b, float mass, const float* age) {
   float x[3] = {0, 0, 0}, v[3] = {0, 0, 0}, f[3] = {0, 0, 0};
   accumulate(ForceField{b}, ParticleBlock{1, &x[0], &x[1], &x[2], &v[0], &v[1], &v[2], &mass, &f[0], &f[1], &f[2], age},
-             0.0);
+             0.0, 0);
   return {f[0], f[1], f[2]};
 }
 

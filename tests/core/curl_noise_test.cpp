@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "core/forces/force_field.hpp"
 
@@ -88,7 +89,7 @@ TEST(CurlNoise, ForceIsMassTimesAmplitudeTimesTheCurlAndDriftsWithTime) {
   noise.seed = kSeed;
   float x[3] = {1.2f, 0.4f, -2.0f}, v[3] = {5, 5, 5}, m = 3.0f, f[3] = {0, 0, 0};
   accumulate(ForceField{noise}, ParticleBlock{1, &x[0], &x[1], &x[2], &v[0], &v[1], &v[2], &m, &f[0], &f[1], &f[2]},
-             0.5);
+             0.5, 0);
   const Vec3f a = noise.acceleration({x[0], x[1], x[2]}, 0.5);
   EXPECT_EQ(Vec3f(f[0], f[1], f[2]), Vec3f(m * a.x(), m * a.y(), m * a.z()));
   // The pattern moves with the drift: at t the field at x + d t is the field at x at 0.
@@ -98,6 +99,24 @@ TEST(CurlNoise, ForceIsMassTimesAmplitudeTimesTheCurlAndDriftsWithTime) {
   CurlNoise other = noise;
   other.seed = kSeed + 7;
   EXPECT_GT((other.acceleration({1.2f, 0.4f, -2.0f}, 0.0) - noise.acceleration({1.2f, 0.4f, -2.0f}, 0.0)).norm(), 1e-3f);
+}
+
+TEST(CurlNoise, EvaluatedEveryKStepsKicksWithKStepsForceOnStepsThatKDivides) {
+  CurlNoise noise;
+  noise.amplitude = 2.0f;
+  noise.seed = kSeed;
+  noise.every = 4;
+  const Vec3f a = noise.acceleration({1.2f, 0.4f, -2.0f}, 0.5);
+  for (std::uint64_t step : {0u, 1u, 2u, 3u, 4u, 7u, 8u, 4001u}) {
+    float x[3] = {1.2f, 0.4f, -2.0f}, v[3] = {0, 0, 0}, m = 3.0f, f[3] = {0, 0, 0};
+    accumulate(ForceField{noise}, ParticleBlock{1, &x[0], &x[1], &x[2], &v[0], &v[1], &v[2], &m, &f[0], &f[1], &f[2]},
+               0.5, step);
+    // Four steps' force, m (4 A) curl psi, at the steps that 4 divides; nothing between.
+    const float kick = step % 4 == 0 ? 1.0f : 0.0f;
+    EXPECT_NEAR(f[0], kick * 4.0f * m * a.x(), 1e-5f) << step;
+    EXPECT_NEAR(f[1], kick * 4.0f * m * a.y(), 1e-5f) << step;
+    EXPECT_NEAR(f[2], kick * 4.0f * m * a.z(), 1e-5f) << step;
+  }
 }
 
 TEST(CurlNoise, StaysFiniteFarAway) {

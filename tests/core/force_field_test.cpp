@@ -18,7 +18,7 @@ struct Single {
 Vec3f force_of(const ForceField& field, Vec3f x, Vec3f v, float mass, double t = 0.0) {
   Single s{{x.x(), x.y(), x.z()}, {v.x(), v.y(), v.z()}, mass};
   ParticleBlock b = s.block();
-  accumulate(field, b, t);
+  accumulate(field, b, t, 0);
   return {s.f[0], s.f[1], s.f[2]};
 }
 

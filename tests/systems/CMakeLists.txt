@@ -10,6 +10,7 @@ plume_test_binary(plume_systems_tests
   spring_mesh_generators_test.cpp
   spring_implicit_euler_test.cpp
   spring_bdf2_test.cpp
+  curl_noise_kick_test.cpp
   spring_stability_test.cpp
   block_conjugate_gradient_test.cpp
   stability_search_test.cpp

@@ -38,7 +38,7 @@ struct Particles {
   ParticleOde<SerialExecutor> ode(const ParticleModel& model) {
     const ParticleSpan span{kCount, columns[0].data(), columns[1].data(), columns[2].data(),
                             columns[3].data(), columns[4].data(), columns[5].data()};
-    return {model, span, inverse_mass.data(), ForceScratch{mass.data(), {f[0].data(), f[1].data(), f[2].data()}}, 0.5};
+    return {model, span, inverse_mass.data(), ForceScratch{mass.data(), {f[0].data(), f[1].data(), f[2].data()}}, 0.5, 0};
   }
 
   [[nodiscard]] bool same_bits(const Particles& other) const {

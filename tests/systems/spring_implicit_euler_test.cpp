@@ -30,7 +30,7 @@ struct ImplicitStepper {
     ParticlePool& p = system.pool();
     const ParticleSpan span{p.alive(), p.column(Attribute::px), p.column(Attribute::py), p.column(Attribute::pz),
                             p.column(Attribute::vx), p.column(Attribute::vy), p.column(Attribute::vz)};
-    solver.step(system.model(), span, p.column(Attribute::inverse_mass), mass.data(), t, h);
+    solver.step(system.model(), span, p.column(Attribute::inverse_mass), mass.data(), t, 0, h);
     t += h;
   }
 };

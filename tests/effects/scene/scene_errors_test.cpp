@@ -95,6 +95,10 @@ TEST(EffectsSceneErrors, OutOfRangeValues) {
             "rain.json: /forces/0/softening: expected a positive number, got 0");
   EXPECT_EQ(error_of(R"({"forces": [{"type": "gravity", "g": [0, -1e300, 0]}]})"),
             "rain.json: /forces/0/g/1: expected a number within float range (magnitude up to 3.4e38), got -1e+300");
+  EXPECT_EQ(error_of(R"({"forces": [{"type": "curl_noise", "every": 0}]})"),
+            "rain.json: /forces/0/every: expected a positive integer, got 0");
+  EXPECT_EQ(error_of(R"({"effects": [{"type": "snow", "turbulence_every": 5000}]})"),
+            "rain.json: /effects/0/turbulence_every: expected 1 (every step) to 1000 steps between evaluations, got 5000");
   EXPECT_EQ(effect_error(R"("particles": [{"mass": -1}])"),
             "rain.json: /effects/1/particles/0/mass: expected 0 (pinned) or a positive mass from 1e-30 to 1e30, got -1");
 }
