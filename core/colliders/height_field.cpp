@@ -43,8 +43,11 @@ SurfaceDistance surface_distance(const HeightField& f, const Vec3f& p) noexcept 
   const float dg_dv = (g01 - g00) * (1.0f - fu) + (g11 - g10) * fu;
   const float dy_dx = f.height * dg_du * cells_x / f.size_x;
   const float dy_dz = f.height * dg_dv * cells_z / f.size_z;
-  const Vec3f normal = Vec3f(-dy_dx, 1.0f, -dy_dz).normalized();
-  return {(p.y() - (f.origin.y() + f.height * g)) * normal.y(), normal};
+  // One division for the normal's three components (the resting particles on a terrain ask
+  // for several normals a step).
+  const float rise = 1.0f / std::sqrt(1.0f + dy_dx * dy_dx + dy_dz * dy_dz);
+  const Vec3f normal(-dy_dx * rise, rise, -dy_dz * rise);
+  return {(p.y() - (f.origin.y() + f.height * g)) * rise, normal};
 }
 
 namespace {
@@ -91,6 +94,30 @@ float segment_entry(const HeightField& f, const Vec3f& p0, const Vec3f& s) noexc
   const float per_x = static_cast<float>(cells_x) / f.size_x, per_z = static_cast<float>(cells_z) / f.size_z;
   const float u0 = (p0.x() - f.origin.x()) * per_x, v0 = (p0.z() - f.origin.z()) * per_z;
   const float du = s.x() * per_x, dv = s.z() * per_z;
+  const float y0 = p0.y() - f.origin.y();
+  // Over cell (i, j) from ta on, y - surface = C + B t + A t^2 (g = g00 + a fu + b fv + c fu fv
+  // with fu = pu + t du and fv = pv + t dv across the cell): a step under the surface where it
+  // comes over the cell enters at ta, else at the first descent through zero before tb.
+  const auto entry_over_cell = [&](std::size_t i, std::size_t j, float ta, float tb) {
+    const float* row0 = f.grey->data() + j * f.columns + i;
+    const float* row1 = row0 + f.columns;
+    const float a = row0[1] - row0[0], b = row1[0] - row0[0], c = row0[0] - row0[1] - row1[0] + row1[1];
+    const float pu = u0 - static_cast<float>(i), pv = v0 - static_cast<float>(j);
+    const float h = f.height;
+    const float C = y0 - h * (row0[0] + a * pu + b * pv + c * pu * pv);
+    const float B = s.y() - h * (a * du + b * dv + c * (pu * dv + pv * du));
+    const float A = -h * c * du * dv;
+    if (C + ta * (B + ta * A) < 0.0f) return ta;
+    return first_descent(A, B, C, ta, tb);
+  };
+  // Most steps, short beside a cell, stay over one: the whole step is its one stretch. (A step
+  // that ends on the grid's far edge, or leaves it, takes the walk below.)
+  const float u_low = std::floor(std::min(u0, u0 + du)), v_low = std::floor(std::min(v0, v0 + dv));
+  if (u_low >= 0.0f && v_low >= 0.0f && u_low < static_cast<float>(cells_x) && v_low < static_cast<float>(cells_z) &&
+      std::max(u0, u0 + du) <= u_low + 1.0f && std::max(v0, v0 + dv) <= v_low + 1.0f) {
+    const float t = entry_over_cell(static_cast<std::size_t>(u_low), static_cast<std::size_t>(v_low), 0.0f, 1.0f);
+    return t <= 1.0f ? t : kNoHit;
+  }
   float ta = 0.0f, t_out = 1.0f;
   if (!clip_to(u0, du, static_cast<float>(cells_x), ta, t_out) ||
       !clip_to(v0, dv, static_cast<float>(cells_z), ta, t_out)) {
@@ -111,20 +138,9 @@ float segment_entry(const HeightField& f, const Vec3f& p0, const Vec3f& s) noexc
     return (static_cast<float>(dw > 0.0f ? c + 1 : c) - w0) / dw;
   };
   float next_u = next_edge(i, u0, du), next_v = next_edge(j, v0, dv);
-  const float y0 = p0.y() - f.origin.y();
   for (;;) {
     const float tb = std::min({next_u, next_v, t_out});
-    const float* row0 = f.grey->data() + j * f.columns + i;
-    const float* row1 = row0 + f.columns;
-    // g = g00 + a fu + b fv + c fu fv, with fu = pu + t du and fv = pv + t dv across the cell.
-    const float a = row0[1] - row0[0], b = row1[0] - row0[0], c = row0[0] - row0[1] - row1[0] + row1[1];
-    const float pu = u0 - static_cast<float>(i), pv = v0 - static_cast<float>(j);
-    const float h = f.height;
-    const float C = y0 - h * (row0[0] + a * pu + b * pv + c * pu * pv);
-    const float B = s.y() - h * (a * du + b * dv + c * (pu * dv + pv * du));
-    const float A = -h * c * du * dv;
-    if (C + ta * (B + ta * A) < 0.0f) return ta;  // under the surface where it comes over it
-    const float t = first_descent(A, B, C, ta, tb);
+    const float t = entry_over_cell(i, j, ta, tb);
     if (t <= 1.0f) return t;
     if (tb >= t_out) return kNoHit;
     // Into the next cell, across the edge met first.
