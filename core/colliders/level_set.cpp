@@ -18,7 +18,7 @@ constexpr int kBisections = 12;
 
 // phi at a point of the lattice's frame, clamped into its box.
 float phi_in_box(const LevelSetLattice& l, const Vec3f& q) noexcept {
-  const Vec3f u = (q - l.lower) / l.voxel;
+  const Vec3f u = (q - l.lower) * (1.0f / l.voxel);  // one division, not three
   std::array<std::size_t, 3> cell{};
   std::array<float, 3> f{};
   for (int a = 0; a < 3; ++a) {
