@@ -112,7 +112,7 @@ struct CurlNoise {
   float scale = 1.0f;             // L, m: the eddies' size
   Vec3f drift{0.0f, 0.0f, 0.0f};  // d, m/s: how fast the pattern travels
   std::uint32_t seed = 1;
-  std::uint32_t every = 1;        // K: steps between evaluations, each a kick of K steps' force
+  std::uint32_t every = 1;        // K: steps between evaluations, each a kick of K steps' force (0 as 1)
 
   // Lattice coordinates are kept within +-2^30 so that float-to-int stays defined.
   static constexpr float kLatticeLimit = 0x1.0p30f;
@@ -128,10 +128,11 @@ struct CurlNoise {
 
   // Step number `step` of the system: a kick of K steps' force when K divides it, else nothing.
   void accumulate(ParticleBlock b, double t, std::uint64_t step) const {
-    if (step % every != 0) return;
+    const std::uint32_t k = std::max(every, 1u);
+    if (step % k != 0) return;
     // Locals: the stores below could alias members, never locals.
     const Vec3f o = offset(t);
-    const float inv = 1.0f / scale, a = amplitude * static_cast<float>(every);
+    const float inv = 1.0f / scale, a = amplitude * static_cast<float>(k);
     const float ox = o.x(), oy = o.y(), oz = o.z();
     const std::uint32_t s = seed;
     for (std::size_t i = 0; i < b.n; ++i) {
