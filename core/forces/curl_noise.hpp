@@ -117,7 +117,8 @@ struct CurlNoise {
   // Lattice coordinates are kept within +-2^30 so that float-to-int stays defined.
   static constexpr float kLatticeLimit = 0x1.0p30f;
 
-  // The acceleration a(x, t) at one point, bit for bit what accumulate() applies.
+  // The acceleration a(x, t) at one point, bit for bit what accumulate() applies at every = 1
+  // (a kick applies every times it).
   [[nodiscard]] Vec3f acceleration(const Vec3f& x, double t) const {
     const Vec3f o = offset(t);
     const float inv = 1.0f / scale;

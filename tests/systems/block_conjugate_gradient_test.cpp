@@ -173,8 +173,6 @@ TEST(AggregationMultigrid, SolvesAStiffSheetInFewerIterationsThanBlockJacobi) {
       << by_multigrid.iterations << " multigrid, " << by_jacobi.iterations << " block Jacobi iterations";
 }
 
-// Conjugate gradient takes r.z from the preconditioner's last pass instead of a pass of its
-// own: it is the dot product of the vectors apply() reads and writes.
 // z = M^-1 b on two threads, checking that apply() returns b.z (which conjugate gradient
 // takes from the preconditioner's last pass instead of a pass of its own).
 Eigen::VectorXd preconditioned(BlockPreconditioner& m, const Eigen::VectorXd& b) {
