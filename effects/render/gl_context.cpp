@@ -4,13 +4,34 @@
 #include <GL/glcorearb.h>
 #include <GL/osmesa.h>
 
+#include <malloc.h>
+
+#include <mutex>
 #include <string>
 
 #include "effects/render/render_error.hpp"
 
 namespace plume {
+namespace {
+
+// llvmpipe mallocs the bins of every frame's draws afresh and frees them once the frame
+// is drawn, 10 to 20 MB on a busy frame. glibc gives the freed top of its heap back to the
+// kernel once it passes M_TRIM_THRESHOLD (128 KiB by default), so each frame faulted those
+// pages in again: 3,200 page faults a frame on the showcase, 30% of its drawing time.
+// Keeping up to kKeptHeap of freed heap lets each frame reuse the pages of the one before.
+constexpr int kKeptHeap = 256 << 20;
+
+void keep_freed_heap() {
+#if defined(__GLIBC__)
+  static std::once_flag once;
+  std::call_once(once, [] { mallopt(M_TRIM_THRESHOLD, kKeptHeap); });
+#endif
+}
+
+}  // namespace
 
 GlContext::GlContext(int width, int height) : width_(width), height_(height) {
+  keep_freed_heap();
   if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
     throw RenderError("image size " + std::to_string(width) + "x" + std::to_string(height) +
                       " is outside 1x1 to " + std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide));
