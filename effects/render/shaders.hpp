@@ -44,11 +44,9 @@ uniform float min_pixels;
 uniform float max_pixels;
 uniform bool stretched;
 uniform vec2 viewport;
-out vec4 light;
-flat out vec2 half_streak;
-flat out float point_pixels;
-flat out vec3 centre;
-flat out float metres_per_pixel;
+flat out vec4 light;
+flat out vec4 shape;
+flat out vec4 disc;
 flat out float sprite_layer;
 vec2 window(vec4 clip) { return (0.5 * clip.xy / clip.w + 0.5) * viewport; }
 void main() {
@@ -56,7 +54,7 @@ void main() {
   vec4 clip = view_projection * vec4(p, 1.0);
   float pixels = size * pixels_per_metre / max(clip.w, 1e-6);
   float drawn = clamp(pixels, min_pixels, max_pixels);
-  half_streak = vec2(0.0);
+  vec2 half_streak = vec2(0.0);
   if (stretched) {
     vec4 tail = view_projection * vec4(p - vec3(sx, sy, sz), 1.0);
     if (clip.w > 1e-6 && tail.w > 1e-6) {
@@ -73,10 +71,10 @@ void main() {
   vec4 front = view_projection * vec4(p + to_eye * min(0.5 * size / eye_distance, 0.5), 1.0);
   gl_Position = vec4(clip.xy, front.z / front.w * clip.w, clip.w);
   float cover = min(1.0, pixels / drawn);
-  centre = p;
-  metres_per_pixel = max(clip.w, 1e-6) / pixels_per_metre;
-  point_pixels = drawn + 2.0 * length(half_streak);
+  float point_pixels = drawn + 2.0 * length(half_streak);
   gl_PointSize = point_pixels;
+  shape = vec4(half_streak, point_pixels, 4.0 / (drawn * drawn));
+  disc = vec4(p, max(clip.w, 1e-6) / pixels_per_metre);
   float a = clamp(alpha, 0.0, 1.0) * cover;
   light = vec4(vec3(red, green, blue) * a, a);
   sprite_layer = sprite;
@@ -95,12 +93,16 @@ void main() {
 // Sprites drawn under soft_radius (snowflakes, sparks) stay whole: a flake resting on the
 // ground is settled snow, not a puff that meets it.
 // A textured round sprite takes its texel (sprite_textures.hpp) for the falloff.
+// Cost on llvmpipe, which sets up every varying of every point and runs the shader on
+// 4 x 4 blocks: a point's values are all flat and packed into three vec4s and a float,
+// and the streak, texture and soft fade sit behind branches on the sprite's own values,
+// which llvmpipe skips when no pixel of a block takes them; so a plain round flake,
+// most of a snowfall, pays for its falloff alone (the showcase's alpha sprites drew in
+// 33 ms a frame where six varyings and the streak's arithmetic on every sprite took 42).
 inline constexpr std::string_view kSpriteFragment = R"(#version 330 core
-in vec4 light;
-flat in vec2 half_streak;
-flat in float point_pixels;
-flat in vec3 centre;
-flat in float metres_per_pixel;
+flat in vec4 light;
+flat in vec4 shape;  // half the streak in pixels (x, y), the point's side, 1 / radius^2 (pixels)
+flat in vec4 disc;   // the sprite's centre in the world, metres a pixel there
 flat in float sprite_layer;
 uniform sampler2DArray sprite_textures;
 uniform int soft_planes;
@@ -110,18 +112,20 @@ uniform vec3 right;
 uniform vec3 up;
 out vec4 colour;
 void main() {
-  vec2 q = (gl_PointCoord - 0.5) * vec2(1.0, -1.0) * point_pixels;
-  float along = clamp(dot(q, half_streak) / max(dot(half_streak, half_streak), 1e-12), -1.0, 1.0);
-  vec2 off = (q - along * half_streak) / (0.5 * (point_pixels - 2.0 * length(half_streak)));
-  float r2 = dot(off, off);
+  vec2 q = (gl_PointCoord - 0.5) * vec2(1.0, -1.0) * shape.z;
+  vec2 half_streak = shape.xy;
+  bool streak = half_streak != vec2(0.0);
+  vec2 off = q;
+  if (streak) off -= clamp(dot(q, half_streak) / dot(half_streak, half_streak), -1.0, 1.0) * half_streak;
+  float r2 = dot(off, off) * shape.w;
   if (r2 >= 1.0) discard;
   float falloff = (1.0 - r2) * (1.0 - r2);
-  if (sprite_layer > 0.5 && half_streak == vec2(0.0)) {
+  if (sprite_layer > 0.5 && !streak) {
     falloff = texture(sprite_textures, vec3(gl_PointCoord, sprite_layer - 1.0)).r;
   }
-  float radius = 0.5 * (point_pixels - 2.0 * length(half_streak)) * metres_per_pixel;
+  float radius = inversesqrt(shape.w) * disc.w;
   if (soft_planes > 0 && radius >= soft_radius) {
-    vec3 world = centre + (q.x * right + q.y * up) * metres_per_pixel;
+    vec3 world = disc.xyz + (q.x * right + q.y * up) * disc.w;
     for (int i = 0; i < soft_planes; ++i) {
       falloff *= clamp((dot(planes[i].xyz, world) - planes[i].w) / radius, 0.0, 1.0);
     }
