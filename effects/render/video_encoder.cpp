@@ -86,8 +86,8 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& output, int width, int h
   std::snprintf(rate, sizeof rate, "%.9g", fps);
   std::vector<std::string> words = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-xerror", "-y", "-f", "rawvideo",
                                     "-pix_fmt", "rgb24", "-video_size", size, "-framerate", rate, "-i", "pipe:0",
-                                    "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast",
-                                    "-pix_fmt", "yuv420p", "-crf", "20", "-movflags", "+faststart", "-f", "mp4",
+                                    "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "ultrafast",
+                                    "-pix_fmt", "yuv420p", "-crf", "21", "-movflags", "+faststart", "-f", "mp4",
                                     output.string()};
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());

@@ -1,8 +1,10 @@
 #pragma once
 // An H.264 MP4 made by the ffmpeg program: frames go as raw RGB into its standard input
 // and it encodes them (libx264, yuv420p, odd sizes padded by a pixel to even). The preset is
-// veryfast: on the showcase's 1280x720 frames, x264's default (medium) spent 177 ms of CPU a
-// frame, more than simulating and drawing together, veryfast 54 ms, for a file 1% larger.
+// ultrafast at CRF 21: on the showcase's 360 frames of 1280x720 it spends 8 ms of CPU a
+// frame where veryfast at CRF 20 spent 33 (and the default, medium, 177 on the previous
+// showcase), for the same quality (luma PSNR 32.4 dB against 32.3) in a file 31% larger
+// (75 MB against 57): a clip that renders in real time leaves no core for a slower encoder.
 //
 // The frames travel over a socket pair rather than a pipe, so that an encoder that stops
 // early is an error from send() (MSG_NOSIGNAL) instead of a SIGPIPE that kills the program.
