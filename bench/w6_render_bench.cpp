@@ -11,9 +11,12 @@
 //   W6/bare/N           the bound: the same columns uploaded and drawn with the same shaders
 //                       in one call on a context of its own, then waited for; no sort, no
 //                       readback.
+// Each reports page_faults a frame: pages the process maps in afresh while drawing (the
+// render context keeps freed heap so that llvmpipe's per-frame bins reuse their pages).
 #define GL_GLEXT_PROTOTYPES
 #include <GL/glcorearb.h>
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <array>
 #include <cmath>
@@ -58,12 +61,25 @@ ParticlePool w6_pool() {
   return pool;
 }
 
+long minor_page_faults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
+void count_page_faults(benchmark::State& state, long before) {
+  state.counters["page_faults"] =
+      benchmark::Counter(static_cast<double>(minor_page_faults() - before), benchmark::Counter::kAvgIterations);
+}
+
 void w6_render(benchmark::State& state, BlendMode blend) {
   const ParticlePool pool = w6_pool();
   Renderer renderer(kWidth, kHeight);
   const std::array<ParticleView, 1> layers = {pool_view(pool, blend)};
   const RenderScene scene{w6_camera(), layers, {}};
+  const long faults = minor_page_faults();
   for (auto _ : state) arena().execute([&] { benchmark::DoNotOptimize(renderer.render(scene).rgb.data()); });
+  count_page_faults(state, faults);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kParticles));
 }
 
@@ -97,6 +113,7 @@ void w6_bare(benchmark::State& state) {
   glEnable(GL_PROGRAM_POINT_SIZE);
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  const long faults = minor_page_faults();
   for (auto _ : state) {
     for (GLuint a = 0; a < 8; ++a) {
       glBindBuffer(GL_ARRAY_BUFFER, buffers[a]);
@@ -106,6 +123,7 @@ void w6_bare(benchmark::State& state) {
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(kParticles));
     context.finish();
   }
+  count_page_faults(state, faults);
   glDeleteBuffers(8, buffers.data());
   glDeleteVertexArrays(1, &vao);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kParticles));

@@ -15,9 +15,9 @@ namespace plume {
 namespace {
 
 // llvmpipe mallocs the bins of every frame's draws afresh and frees them once the frame
-// is drawn, 10 to 20 MB on a busy frame. glibc gives the freed top of its heap back to the
-// kernel once it passes M_TRIM_THRESHOLD (128 KiB by default), so each frame faulted those
-// pages in again: 3,200 page faults a frame on the showcase, 30% of its drawing time.
+// is drawn. glibc gives the freed top of its heap back to the kernel once it passes
+// M_TRIM_THRESHOLD (128 KiB by default), so each frame faulted those pages in again:
+// 3,200 page faults (13 MB) a frame on the showcase, 30% of its drawing time.
 // Keeping up to kKeptHeap of freed heap lets each frame reuse the pages of the one before.
 constexpr int kKeptHeap = 256 << 20;
 
