@@ -16,6 +16,7 @@ constexpr double kMostCells = 1 << 16;
 
 void ColliderGrid::build(std::span<const Aabb> bounds) {
   bounds_.assign(bounds.begin(), bounds.end());
+  tight_ = false;
   unbounded_.clear();
   extents_.clear();
   bool any = false;
@@ -46,6 +47,10 @@ void ColliderGrid::build(std::span<const Aabb> bounds) {
   for (int k = 0; k < 3; ++k) {
     counts_[k] = count(k);
     inverse_cell_[k] = static_cast<float>(1.0 / edge);
+    edge_[k] = static_cast<float>(edge);
+    // Cell boxes are grown past rounding, so that each holds every point cell_of puts in it.
+    margin_[k] = 1e-3f * edge_[k] + 8.0f * std::numeric_limits<float>::epsilon() *
+                                        std::max(std::abs(domain_.lo[k]), std::abs(domain_.hi[k]));
   }
 
   // Counting sort: colliders per cell, offsets, then each collider into its cells in order.
@@ -71,11 +76,52 @@ void ColliderGrid::build(std::span<const Aabb> bounds) {
     if (bounds_[i].unbounded()) continue;
     for_each_cell(bounds_[i], [&](std::size_t c) {
       entries_[cursor_[c]++] = static_cast<std::uint32_t>(i);
-      for (int k = 0; k < 3; ++k) {
-        union_lo_[k][c] = std::min(union_lo_[k][c], bounds_[i].lo[k]);
-        union_hi_[k][c] = std::max(union_hi_[k][c], bounds_[i].hi[k]);
-      }
+      unite(c, bounds_[i]);
     });
+  }
+}
+
+Aabb ColliderGrid::cell_box(const Cell& c) const noexcept {
+  const float big = std::numeric_limits<float>::infinity();
+  const int cell[3] = {c.x, c.y, c.z};
+  Aabb box;
+  for (int k = 0; k < 3; ++k) {
+    box.lo[k] = cell[k] == 0 ? -big : domain_.lo[k] + edge_[k] * static_cast<float>(cell[k]) - margin_[k];
+    box.hi[k] = cell[k] == counts_[k] - 1 ? big : domain_.lo[k] + edge_[k] * static_cast<float>(cell[k] + 1) + margin_[k];
+  }
+  return box;
+}
+
+void ColliderGrid::unite(std::size_t cell, const Aabb& part) noexcept {
+  for (int k = 0; k < 3; ++k) {
+    union_lo_[k][cell] = std::min(union_lo_[k][cell], part.lo[k]);
+    union_hi_[k][cell] = std::max(union_hi_[k][cell], part.hi[k]);
+  }
+}
+
+void ColliderGrid::cut_parts() {
+  parts_.resize(entries_.size());
+  for (int z = 0; z < counts_[2]; ++z) {
+    for (int y = 0; y < counts_[1]; ++y) {
+      for (int x = 0; x < counts_[0]; ++x) {
+        const std::size_t c = index({x, y, z});
+        const Aabb box = cell_box({x, y, z});
+        for (std::uint32_t e = cell_start_[c]; e != cell_start_[c + 1]; ++e) {
+          const Aabb& whole = bounds_[entries_[e]];
+          parts_[e] = {whole.lo.cwiseMax(box.lo), whole.hi.cwiseMin(box.hi)};
+        }
+      }
+    }
+  }
+}
+
+void ColliderGrid::unite_parts() {
+  for (int k = 0; k < 3; ++k) {
+    std::fill(union_lo_[k].begin(), union_lo_[k].end(), std::numeric_limits<float>::infinity());
+    std::fill(union_hi_[k].begin(), union_hi_[k].end(), -std::numeric_limits<float>::infinity());
+  }
+  for (std::size_t c = 0; c < cells(); ++c) {
+    for (std::uint32_t e = cell_start_[c]; e != cell_start_[c + 1]; ++e) unite(c, parts_[e]);
   }
 }
 

@@ -67,6 +67,21 @@ void ColliderSet::rebuild() {
     swept_[i] = now.unbounded() ? now : now.merged(before).grown(colliders_[i].epsilon);
   }
   grid_.build(swept_);
+  // A terrain at rest is met only as high as it rises under each cell (the smaller shapes a
+  // cell's box already cuts closely, and a moving one is met anywhere it sweeps).
+  const auto terrain_at_rest = [&](std::size_t i) -> const HeightField* {
+    const Collider& c = colliders_[i];
+    const auto* field = std::get_if<HeightField>(&c.shape);
+    return field != nullptr && !c.inside && !c.moves() && displacement_[i] == Vec3f::Zero() ? field : nullptr;
+  };
+  bool any = false;
+  for (std::size_t i = 0; i < colliders_.size(); ++i) any = any || terrain_at_rest(i) != nullptr;
+  if (any) {
+    grid_.tighten([&](std::uint32_t i, const Aabb& part) {
+      const HeightField* field = terrain_at_rest(i);
+      return field != nullptr ? bounds_within(*field, colliders_[i].epsilon, part) : part;
+    });
+  }
   dirty_ = false;
   // Every set's every rebuild gets a number no other has had.
   static std::atomic<std::uint32_t> rebuilds{0};

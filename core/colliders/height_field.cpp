@@ -166,4 +166,36 @@ Aabb bounds(const HeightField& f) noexcept {
   return {Vec3f(f.origin.x(), y0 - 1.0f, f.origin.z()), Vec3f(f.origin.x() + f.size_x, y1, f.origin.z() + f.size_z)};
 }
 
+Aabb bounds_within(const HeightField& f, float reach, const Aabb& region) noexcept {
+  // The samples of the cells under the region, clamped to the grid (the region may reach
+  // without end).
+  const float cells_x = static_cast<float>(f.columns - 1), cells_z = static_cast<float>(f.rows - 1);
+  const float per_x = cells_x / f.size_x, per_z = cells_z / f.size_z;
+  const auto sample = [](float w, float last) { return static_cast<std::size_t>(std::clamp(w, 0.0f, last)); };
+  const std::size_t i0 = sample(std::floor((region.lo.x() - f.origin.x()) * per_x), cells_x);
+  const std::size_t i1 = sample(std::ceil((region.hi.x() - f.origin.x()) * per_x), cells_x);
+  const std::size_t j0 = sample(std::floor((region.lo.z() - f.origin.z()) * per_z), cells_z);
+  const std::size_t j1 = sample(std::ceil((region.hi.z() - f.origin.z()) * per_z), cells_z);
+  float lowest = 1.0f, highest = 0.0f, steepest_u = 0.0f, steepest_v = 0.0f;
+  for (std::size_t j = j0; j <= j1; ++j) {
+    const float* row = f.grey->data() + j * f.columns;
+    for (std::size_t i = i0; i <= i1; ++i) {
+      lowest = std::min(lowest, row[i]);
+      highest = std::max(highest, row[i]);
+      if (i < i1) steepest_u = std::max(steepest_u, std::abs(row[i + 1] - row[i]));
+      if (j < j1) steepest_v = std::max(steepest_v, std::abs(row[i + f.columns] - row[i]));
+    }
+  }
+  // A bilinear patch's slope is a blend of its edges' differences, so none over the region
+  // is steeper than these; distance = height above * n_y, so within `reach` of the surface
+  // is at most reach / n_y = reach sqrt(1 + slope^2) above it.
+  const float dy_dx = std::abs(f.height) * steepest_u * per_x, dy_dz = std::abs(f.height) * steepest_v * per_z;
+  const float above = reach * std::sqrt(1.0f + dy_dx * dy_dx + dy_dz * dy_dz);
+  const float a = f.origin.y() + f.height * lowest, b = f.origin.y() + f.height * highest;
+  Aabb within = region;
+  within.lo.y() = std::max(region.lo.y(), std::min(a, b) - 1.0f - reach);
+  within.hi.y() = std::min(region.hi.y(), std::max(a, b) + above);
+  return within;
+}
+
 }  // namespace plume

@@ -30,5 +30,10 @@ struct HeightField {
 [[nodiscard]] SurfaceDistance surface_distance(const HeightField& field, const Vec3f& p) noexcept;
 [[nodiscard]] float segment_entry(const HeightField& field, const Vec3f& p0, const Vec3f& s) noexcept;
 [[nodiscard]] Aabb bounds(const HeightField& field) noexcept;
+// The part of `region` (within the field's bounds) where a point can lie under the surface,
+// or within `reach` of it, or a step's worth below it as bounds() has it: as high as the
+// highest sample over the region (and the reach the steepest slope there gives a distance),
+// as low as a metre under the lowest.
+[[nodiscard]] Aabb bounds_within(const HeightField& field, float reach, const Aabb& region) noexcept;
 
 }  // namespace plume

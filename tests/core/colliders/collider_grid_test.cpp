@@ -40,6 +40,41 @@ TEST(ColliderGrid, VisitsExactlyTheOverlappingCollidersOnceEach) {
   }
 }
 
+TEST(ColliderGrid, TightenedPartsDecideStepsWithinACellAndTheWholeBoundsTheRest) {
+  // Two slabs over the same ground, the first tightened to nothing above y = 0.2, and three
+  // small boxes that make the cells a metre across.
+  const std::vector<Aabb> colliders{{{-10, -1, -10}, {10, 1, 10}},
+                                    {{-10, -1, -10}, {10, 1, 10}},
+                                    {{8, -1, 8}, {9, 0, 9}},
+                                    {{-9, -1, 8}, {-8, 0, 9}},
+                                    {{8, -1, -9}, {9, 0, -8}}};
+  ColliderGrid grid;
+  grid.build(colliders);
+  grid.tighten([](std::uint32_t i, const Aabb& part) {
+    EXPECT_TRUE((part.hi - part.lo).maxCoeff() <= 1.01f) << "a part is within its cell";
+    Aabb low = part;
+    if (i == 0) low.hi.y() = std::min(part.hi.y(), 0.2f);
+    return low;
+  });
+  const auto visited = [&](const Aabb& query) {
+    std::vector<std::uint32_t> v;
+    grid.visit(query, [&](std::uint32_t i) { v.push_back(i); });
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  EXPECT_EQ(visited({{0.1f, 0.5f, 0.1f}, {0.12f, 0.52f, 0.1f}}), (std::vector<std::uint32_t>{1}));
+  EXPECT_EQ(visited({{0.1f, 0.1f, 0.1f}, {0.12f, 0.12f, 0.1f}}), (std::vector<std::uint32_t>{0, 1}));
+  // A step across the whole grid tests the bounds: both, once each.
+  EXPECT_EQ(visited({{-9, 0.5f, -9}, {9, 0.6f, 9}}), (std::vector<std::uint32_t>{0, 1}));
+  // The screen passes a step within a cell only where a part reaches it.
+  const float x0[] = {0.1f, 0.1f}, y0[] = {0.5f, 5.0f}, z0[] = {0.1f, 0.1f};
+  const float x[] = {0.11f, 0.11f}, y[] = {0.49f, 4.9f}, z[] = {0.1f, 0.1f};
+  std::uint32_t maybe[] = {1, 1};
+  grid.screen(x0, y0, z0, x, y, z, 2, maybe);
+  EXPECT_EQ(maybe[0], 1u);
+  EXPECT_EQ(maybe[1], 0u);
+}
+
 TEST(ColliderGrid, AnEmptyGridVisitsOnlyTheUnbounded) {
   ColliderGrid grid;
   const std::vector<Aabb> containers{Aabb::everywhere()};

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -139,6 +140,45 @@ TEST(ColliderShapes, HeightFieldEntryAcrossManyCellsIsWhereDenseSamplingFindsIt)
     EXPECT_NEAR(entry, sampled, 1e-4) << "step " << k;
   }
   EXPECT_GT(hits, 50);
+}
+
+TEST(ColliderShapes, AHeightFieldsPartOfARegionHoldsAllOfItThatAStepCanMeet) {
+  // Hills with rough ground on them (slopes up to 2 in 1), 65 x 65 samples over 16 m, cut
+  // into boxes of broad-phase cells of 1.3 m: every point of a box that lies in the solid
+  // (down to a metre under the surface, as bounds() allows) or within epsilon of the surface
+  // lies in its part.
+  const HeightField field = test::square_height_field({-8, 0, -8}, 16, 2.0f, 65, [](std::size_t i, std::size_t j) {
+    const float u = static_cast<float>(i), v = static_cast<float>(j);
+    return 0.5f + 0.35f * std::sin(0.2f * u) * std::cos(0.15f * v) + 0.1f * std::sin(1.3f * u) * std::cos(1.7f * v);
+  });
+  constexpr float kReach = 0.05f;
+  const Aabb whole = bounds(field);
+  int tighter = 0, met = 0;
+  for (int bx = 0; bx < 13; ++bx) {
+    for (int bz = 0; bz < 13; ++bz) {
+      const Vec3f lo(-8.2f + 1.3f * static_cast<float>(bx), whole.lo.y(), -8.2f + 1.3f * static_cast<float>(bz));
+      const Aabb region{lo, Vec3f(lo.x() + 1.3f, whole.hi.y() + kReach, lo.z() + 1.3f)};
+      const Aabb part = bounds_within(field, kReach, region);
+      tighter += part.hi.y() < region.hi.y() - 0.1f;
+      for (int k = 0; k < 4000; ++k) {
+        // Spread over the box, never on its far faces (lo + 1 (hi - lo) may round past hi).
+        const auto at = [&](int axis) {
+          const std::uint64_t stride = axis == 0 ? 7919 : axis == 1 ? 104729 : 1299709;
+          const float f = static_cast<float>(static_cast<std::uint64_t>(k) * stride % 4000) / 4000.0f;
+          return region.lo[axis] + f * (region.hi[axis] - region.lo[axis]);
+        };
+        const Vec3f p(at(0), at(1), at(2));
+        const SurfaceDistance d = surface_distance(field, p);
+        const float surface = p.y() - d.distance / d.normal.y();
+        if (!(d.distance < kReach) || p.y() < surface - 1.0f) continue;
+        ++met;
+        EXPECT_TRUE((part.lo.array() <= p.array()).all() && (p.array() <= part.hi.array()).all())
+            << "box " << bx << ", " << bz << " point " << p.transpose();
+      }
+    }
+  }
+  EXPECT_GT(met, 100'000);
+  EXPECT_GT(tighter, 40);  // the parts under the valleys are lower than the whole field's bounds
 }
 
 TEST(ColliderShapes, AContainerSeesTheShapeFromInside) {
