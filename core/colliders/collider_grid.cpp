@@ -47,10 +47,6 @@ void ColliderGrid::build(std::span<const Aabb> bounds) {
   for (int k = 0; k < 3; ++k) {
     counts_[k] = count(k);
     inverse_cell_[k] = static_cast<float>(1.0 / edge);
-    edge_[k] = static_cast<float>(edge);
-    // Cell boxes are grown past rounding, so that each holds every point cell_of puts in it.
-    margin_[k] = 1e-3f * edge_[k] + 8.0f * std::numeric_limits<float>::epsilon() *
-                                        std::max(std::abs(domain_.lo[k]), std::abs(domain_.hi[k]));
   }
 
   // Counting sort: colliders per cell, offsets, then each collider into its cells in order.
@@ -68,10 +64,7 @@ void ColliderGrid::build(std::span<const Aabb> bounds) {
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   entries_.resize(cell_start_[cells]);
   cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
-  for (int k = 0; k < 3; ++k) {
-    union_lo_[k].assign(cells, std::numeric_limits<float>::infinity());
-    union_hi_[k].assign(cells, -std::numeric_limits<float>::infinity());
-  }
+  clear_unions();
   for (std::size_t i = 0; i < bounds_.size(); ++i) {
     if (bounds_[i].unbounded()) continue;
     for_each_cell(bounds_[i], [&](std::size_t c) {
@@ -81,15 +74,11 @@ void ColliderGrid::build(std::span<const Aabb> bounds) {
   }
 }
 
-Aabb ColliderGrid::cell_box(const Cell& c) const noexcept {
-  const float big = std::numeric_limits<float>::infinity();
-  const int cell[3] = {c.x, c.y, c.z};
-  Aabb box;
+void ColliderGrid::clear_unions() {
   for (int k = 0; k < 3; ++k) {
-    box.lo[k] = cell[k] == 0 ? -big : domain_.lo[k] + edge_[k] * static_cast<float>(cell[k]) - margin_[k];
-    box.hi[k] = cell[k] == counts_[k] - 1 ? big : domain_.lo[k] + edge_[k] * static_cast<float>(cell[k] + 1) + margin_[k];
+    union_lo_[k].assign(cells(), std::numeric_limits<float>::infinity());
+    union_hi_[k].assign(cells(), -std::numeric_limits<float>::infinity());
   }
-  return box;
 }
 
 void ColliderGrid::unite(std::size_t cell, const Aabb& part) noexcept {
@@ -100,12 +89,27 @@ void ColliderGrid::unite(std::size_t cell, const Aabb& part) noexcept {
 }
 
 void ColliderGrid::cut_parts() {
+  // Each cell's box, grown past rounding so that it holds every point cell_of puts in the
+  // cell; a border cell's reaches without end outwards, as cell_of's border cells do.
+  const float big = std::numeric_limits<float>::infinity();
+  Vec3f edge, margin;
+  for (int k = 0; k < 3; ++k) {
+    edge[k] = 1.0f / inverse_cell_[k];
+    margin[k] = 1e-3f * edge[k] + 8.0f * std::numeric_limits<float>::epsilon() *
+                                      std::max(std::abs(domain_.lo[k]), std::abs(domain_.hi[k]));
+  }
   parts_.resize(entries_.size());
   for (int z = 0; z < counts_[2]; ++z) {
     for (int y = 0; y < counts_[1]; ++y) {
       for (int x = 0; x < counts_[0]; ++x) {
+        const int cell[3] = {x, y, z};
+        Aabb box;
+        for (int k = 0; k < 3; ++k) {
+          const auto at = [&](int edge_number) { return domain_.lo[k] + edge[k] * static_cast<float>(edge_number); };
+          box.lo[k] = cell[k] == 0 ? -big : at(cell[k]) - margin[k];
+          box.hi[k] = cell[k] == counts_[k] - 1 ? big : at(cell[k] + 1) + margin[k];
+        }
         const std::size_t c = index({x, y, z});
-        const Aabb box = cell_box({x, y, z});
         for (std::uint32_t e = cell_start_[c]; e != cell_start_[c + 1]; ++e) {
           const Aabb& whole = bounds_[entries_[e]];
           parts_[e] = {whole.lo.cwiseMax(box.lo), whole.hi.cwiseMin(box.hi)};
@@ -116,10 +120,7 @@ void ColliderGrid::cut_parts() {
 }
 
 void ColliderGrid::unite_parts() {
-  for (int k = 0; k < 3; ++k) {
-    std::fill(union_lo_[k].begin(), union_lo_[k].end(), std::numeric_limits<float>::infinity());
-    std::fill(union_hi_[k].begin(), union_hi_[k].end(), -std::numeric_limits<float>::infinity());
-  }
+  clear_unions();
   for (std::size_t c = 0; c < cells(); ++c) {
     for (std::uint32_t e = cell_start_[c]; e != cell_start_[c + 1]; ++e) unite(c, parts_[e]);
   }

@@ -95,11 +95,11 @@ class ColliderGrid {
     };
     return {axis(0), axis(1), axis(2)};
   }
-  // Cell c's box; a border cell's reaches without end outwards, as its cell_of does.
-  [[nodiscard]] Aabb cell_box(const Cell& c) const noexcept;
   // Each entry's bounds cut to its cell's box.
   void cut_parts();
-  // Grows cell's union by part; unite_parts makes every cell's union anew from its parts.
+  // Empties every cell's union; unite grows cell's by part; unite_parts makes every cell's
+  // anew from its parts.
+  void clear_unions();
   void unite(std::size_t cell, const Aabb& part) noexcept;
   void unite_parts();
   [[nodiscard]] std::size_t index(const Cell& c) const noexcept {
@@ -110,8 +110,6 @@ class ColliderGrid {
 
   Aabb domain_;
   Vec3f inverse_cell_{1.0f, 1.0f, 1.0f};
-  Vec3f edge_{1.0f, 1.0f, 1.0f};
-  Vec3f margin_{0.0f, 0.0f, 0.0f};  // how far a cell's box reaches past its edges
   int counts_[3] = {1, 1, 1};
   std::vector<Aabb> bounds_;
   std::vector<std::uint32_t> unbounded_;
